@@ -1,0 +1,3 @@
+# io wing: appends its C files to lsph_sources (C++ only in terrain/cgal_shim.cpp).
+
+lsph_sources += files('pipefile.c')

@@ -1,0 +1,24 @@
+# libcore: the shared library every tool is a thin main over. Each wing
+# (io, terrain, source, sph, report) appends its files to lsph_sources; the
+# wings depend only on the ones listed before them.
+lsph_inc = include_directories('include')
+lsph_sources = files('status.c', 'log.c', 'particles.c', 'grid.c', 'version.c')
+lsph_cpp_sources = []
+
+subdir('io')
+subdir('terrain')
+subdir('source')
+subdir('sph')
+subdir('report')
+
+lsph_deps = [m_dep, gdal_dep, hdf5_dep, openmp_dep, embree_dep, cgal_dep,
+             gmp_dep, mpfr_dep]
+
+libcore = library('lsph', lsph_sources + lsph_cpp_sources,
+  include_directories: lsph_inc,
+  dependencies: lsph_deps,
+  install: true)
+
+lsph_dep = declare_dependency(link_with: libcore,
+  include_directories: lsph_inc,
+  dependencies: lsph_deps)

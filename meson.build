@@ -1,0 +1,30 @@
+project('lsph', ['c', 'cpp'],
+  version: '0.1.0',
+  license: 'MIT',
+  meson_version: '>=1.0',
+  default_options: [
+    'c_std=gnu11',
+    'cpp_std=c++17',
+    'warning_level=2',
+    'buildtype=release',
+    'b_ndebug=if-release',
+  ])
+
+cc = meson.get_compiler('c')
+m_dep = cc.find_library('m', required: false)
+gdal_dep = dependency('gdal')
+hdf5_dep = dependency('hdf5', language: 'c')
+openmp_dep = dependency('openmp')
+embree_dep = dependency('embree', method: 'cmake')
+cgal_dep = dependency('CGAL', method: 'cmake')
+gmp_dep = dependency('gmp')
+mpfr_dep = dependency('mpfr')
+
+add_project_arguments('-DLSPH_VERSION="@0@"'.format(meson.project_version()),
+  language: ['c', 'cpp'])
+add_project_arguments(cc.get_supported_arguments(['-Wno-unused-parameter']),
+  language: 'c')
+
+subdir('libcore')
+subdir('tools')
+subdir('tests')

@@ -1,0 +1,30 @@
+# Test suites: unit (C programs over libcore), cli (shell scripts over the
+# built programs). Long validation cases go in the 'validation' suite and
+# benchmarks through benchmark(); neither is part of the default run.
+test_env = environment()
+test_env.set('LSPH_BUILD', meson.project_build_root())
+test_env.set('LSPH_SOURCE', meson.project_source_root())
+test_env.set('OMP_WAIT_POLICY', 'passive')
+bash = find_program('bash')
+
+test_util = static_library('test_util', 'unit/test_util.c',
+  dependencies: lsph_dep)
+test_util_dep = declare_dependency(link_with: test_util, dependencies: lsph_dep,
+  include_directories: include_directories('unit'))
+
+# Unit tests: name: source. Each is a C program that exits non-zero on failure.
+unit_tests = {
+  'pipefile': 'unit/test_pipefile.c',
+}
+foreach name, src : unit_tests
+  test(name, executable('test_' + name, src, dependencies: test_util_dep),
+    env: test_env, suite: 'unit', timeout: 300)
+endforeach
+
+# CLI tests: name: script (bash). Run after the programs are built.
+cli_tests = {
+}
+foreach name, script : cli_tests
+  test(name, bash, args: [files(script)], env: test_env, suite: 'cli',
+    timeout: 600, depends: lsph_tool_exes.values())
+endforeach

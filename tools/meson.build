@@ -1,0 +1,16 @@
+# The programs: thin mains over libcore, installed with an "lsph-" prefix so
+# that no bare `run` or `post` lands on a user's PATH.
+tool_common = static_library('tool_common', 'tool_common.c',
+  dependencies: lsph_dep)
+tool_common_dep = declare_dependency(link_with: tool_common,
+  dependencies: lsph_dep, include_directories: include_directories('.'))
+
+# name: source file. Add a line here as each stage lands.
+lsph_tools = {
+}
+
+lsph_tool_exes = {}
+foreach name, src : lsph_tools
+  lsph_tool_exes += {name: executable('lsph-' + name, src,
+    dependencies: tool_common_dep, install: true)}
+endforeach

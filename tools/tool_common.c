@@ -1,0 +1,131 @@
+#include "tool_common.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "lsph/version.h"
+
+static const char *program = "lsph";
+static int progress_drawn = 0;
+
+void tool_init(const char *name) { program = name; }
+const char *tool_program(void) { return program; }
+
+void tool_usage_error(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fprintf(stderr, "%s: ", program);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  fprintf(stderr, "\nTry 'lsph-%s --help'.\n", program);
+  exit(2);
+}
+
+int tool_report(int status, const lsph_error *e) {
+  if (status == LSPH_OK) return 0;
+  tool_progress_done();
+  fprintf(stderr, "%s: %s\n", program,
+          e && e->msg[0] ? e->msg : "failed (no message)");
+  return lsph_exit_code(status);
+}
+
+void tool_print_version(void) {
+  char buf[512];
+  lsph_version_report(buf, sizeof buf);
+  printf("lsph-%s (%s)", program, buf);
+}
+
+const char *tool_input(const char *path) {
+  if (path) return path;
+  if (isatty(STDIN_FILENO))
+    tool_usage_error("no input: give a file, or '-' and a pipe on stdin");
+  return "-";
+}
+
+const char *tool_output(const char *path) {
+  if (path) return path;
+  if (isatty(STDOUT_FILENO))
+    tool_usage_error("no output: give -o FILE, or redirect stdout");
+  return "-";
+}
+
+void tool_refuse_same_file(const char *in, const char *out) {
+  struct stat a, b;
+  if (!in || !out || !strcmp(in, "-") || !strcmp(out, "-")) return;
+  if (stat(in, &a) == 0 && stat(out, &b) == 0 && a.st_dev == b.st_dev &&
+      a.st_ino == b.st_ino)
+    tool_usage_error("%s: output would overwrite the input; choose another -o", out);
+}
+
+double tool_parse_double(const char *option, const char *text) {
+  char *end = NULL;
+  errno = 0;
+  double v = strtod(text, &end);
+  if (!text[0] || *end || errno || !isfinite(v))
+    tool_usage_error("%s: '%s' is not a number", option, text);
+  return v;
+}
+
+long tool_parse_long(const char *option, const char *text) {
+  char *end = NULL;
+  errno = 0;
+  long v = strtol(text, &end, 10);
+  if (!text[0] || *end || errno)
+    tool_usage_error("%s: '%s' is not an integer", option, text);
+  return v;
+}
+
+int tool_parse_list(const char *option, const char *text, double *v, int max) {
+  int n = 0;
+  const char *s = text;
+  for (;;) {
+    char *end = NULL;
+    errno = 0;
+    double x = strtod(s, &end);
+    if (end == s || errno || !isfinite(x) || (*end && *end != ','))
+      tool_usage_error("%s: '%s' is not a comma-separated list of numbers",
+                       option, text);
+    if (n == max)
+      tool_usage_error("%s: '%s' has more than %d numbers", option, text, max);
+    v[n++] = x;
+    if (!*end) break;
+    s = end + 1;
+  }
+  return n;
+}
+
+static void log_line(int level, const char *line, void *user) {
+  int quiet = *(int *)user;
+  if (quiet && level == LSPH_LOG_INFO) return;
+  tool_progress_done();
+  fprintf(stderr, "%s: %s%s\n", program, level == LSPH_LOG_WARN ? "warning: " : "",
+          line);
+}
+
+static int progress_line(double fraction, const char *text, void *user) {
+  (void)user;
+  fprintf(stderr, "\r%s: %5.1f%% %s\033[K", program, 100.0 * fraction, text);
+  fflush(stderr);
+  progress_drawn = 1;
+  return 0;
+}
+
+lsph_log tool_log(int quiet) {
+  static int q;
+  q = quiet;
+  lsph_log lg = {log_line, isatty(STDERR_FILENO) && !quiet ? progress_line : NULL,
+                 &q};
+  return lg;
+}
+
+void tool_progress_done(void) {
+  if (progress_drawn) {
+    fputc('\n', stderr);
+    progress_drawn = 0;
+  }
+}
