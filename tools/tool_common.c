@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,7 +14,12 @@
 static const char *program = "lsph";
 static int progress_drawn = 0;
 
-void tool_init(const char *name) { program = name; }
+void tool_init(const char *name) {
+  program = name;
+  /* a reader that closes the pipe early gives a write error we report,
+     not a silent death */
+  signal(SIGPIPE, SIG_IGN);
+}
 const char *tool_program(void) { return program; }
 
 void tool_usage_error(const char *fmt, ...) {

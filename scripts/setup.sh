@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Set-up on a fresh Debian/Ubuntu machine: install the Debian packages lsph
+# needs (when missing; as root or through sudo), configure meson in ./build
+# and build. Every other script calls this first; it is quick when all is done.
+#
+#   scripts/setup.sh            (LSPH_BUILD=DIR to build elsewhere)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${LSPH_BUILD:-build}
+say() { printf 'setup: %s\n' "$*" >&2; }
+
+packages=(
+  gcc g++ make pkg-config cmake meson ninja-build    # the build
+  libgdal-dev gdal-bin                               # rasters and vectors
+  libhdf5-dev hdf5-tools                             # the pipeline file
+  libembree-dev libcgal-dev libgmp-dev libmpfr-dev   # ray queries, CGAL
+  python-matplotlib-data unzip                       # the default scene's DEM
+  gnuplot-nox                                        # post's plots
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -eq 0 ]; then sudo=""
+  elif command -v sudo >/dev/null; then sudo="sudo"
+  else say "missing packages: ${missing[*]} (run as root or install sudo)"; exit 1
+  fi
+  say "installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+if [ ! -f "$build/build.ninja" ]; then
+  meson setup "$build" . >&2
+fi
+ninja -C "$build" >&2
