@@ -14,6 +14,15 @@ test_util_dep = declare_dependency(link_with: test_util, dependencies: lsph_dep,
 
 # Unit tests: name: source. Each is a C program that exits non-zero on failure.
 unit_tests = {
+  'report_alpha': 'unit/test_report_alpha.c',
+  'kernel': 'unit/test_kernel.c',
+  'cells': 'unit/test_cells.c',
+  'seed_volume': 'unit/test_seed_volume.c',
+  'seed_mesh': 'unit/test_seed_mesh.c',
+  'seed_material': 'unit/test_seed_material.c',
+  'dem2bnd': 'unit/test_dem2bnd.c',
+  'grid_io': 'unit/test_grid_io.c',
+  'report_post': ['unit/test_report_post.c', 'unit/test_report_synthetic.c'],
   'pipefile': 'unit/test_pipefile.c',
 }
 foreach name, src : unit_tests
@@ -23,8 +32,10 @@ endforeach
 
 # CLI tests: name: script (bash). Run after the programs are built.
 cli_tests = {
+  'seed': 'cli/seed.sh',
+  'post': 'cli/post.sh',
 }
 foreach name, script : cli_tests
   test(name, bash, args: [files(script)], env: test_env, suite: 'cli',
-    timeout: 600, depends: lsph_tool_exes.values())
+    timeout: 600, depends: lsph_tool_targets)
 endforeach

@@ -7,10 +7,16 @@ tool_common_dep = declare_dependency(link_with: tool_common,
 
 # name: source file. Add a line here as each stage lands.
 lsph_tools = {
+  'seed': files('seed.c'),
+  'dem2bnd': files('dem2bnd.c'),
+  'post': files('post.c'),
 }
 
 lsph_tool_exes = {}
+lsph_tool_targets = []
 foreach name, src : lsph_tools
-  lsph_tool_exes += {name: executable('lsph-' + name, src,
-    dependencies: tool_common_dep, install: true)}
+  exe = executable('lsph-' + name, src,
+    dependencies: tool_common_dep, install: true)
+  lsph_tool_exes += {name: exe}
+  lsph_tool_targets += exe
 endforeach

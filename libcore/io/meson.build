@@ -1,3 +1,5 @@
 # io wing: appends its C files to lsph_sources (C++ only in terrain/cgal_shim.cpp).
 
 lsph_sources += files('pipefile.c')
+lsph_sources += files('gis_write.c')
+lsph_sources += files('grid_io.c', 'vectors.c')

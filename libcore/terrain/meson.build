@@ -1,2 +1,6 @@
 # terrain wing: appends its C files to lsph_sources (C++ only in terrain/cgal_shim.cpp).
 lsph_cpp_sources += files('cgal_shim.cpp')
+lsph_sources += files('boundary_from_grid.c', 'normals.c', 'profile.c')
+lsph_sources += files('mesh_io.c', 'raycast.c')
+lsph_sources += files('dem2bnd.c')
+lsph_sources += files('box.c')

@@ -1,0 +1,137 @@
+/* The SPH solver of `run` (docs/solver.md): weakly compressible SPH with
+ * delta-SPH, Tait EOS, Cross / Bingham / Newtonian rheology with a
+ * Mohr-Coulomb yield stress, Adami walls with the friction boundary, and the
+ * predictor-corrector of the paper (eqs 4-28), in 2D and 3D.
+ *
+ * Two levels: lsph_sim runs a scene held in memory (tests, other tools);
+ * lsph_run_file reads a seeded pipeline file, runs it and writes /run. */
+#ifndef LSPH_SOLVER_H
+#define LSPH_SOLVER_H
+
+#include <signal.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "lsph/log.h"
+#include "lsph/particles.h"
+#include "lsph/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum lsph_kernel_type { LSPH_KERNEL_CUBIC = 0, LSPH_KERNEL_WENDLAND = 1 };
+enum lsph_rheology { LSPH_RHEO_CROSS = 0, LSPH_RHEO_BINGHAM = 1, LSPH_RHEO_NEWTONIAN = 2 };
+enum lsph_delta_form { LSPH_DELTA_NONE = 0, LSPH_DELTA_PLAIN = 1, LSPH_DELTA_MARRONE = 2 };
+enum lsph_dt_limit { LSPH_DT_CFL = 0, LSPH_DT_VISCOUS = 1, LSPH_DT_FORCE = 2 };
+
+/* Every physical and numerical control; lsph_solver_defaults gives the
+ * paper's values. Zero in the "auto" fields means: derive from the scene. */
+typedef struct lsph_solver_controls {
+  int kernel;           /* enum lsph_kernel_type (cubic) */
+  double h_factor;      /* h = h_factor * dp (1.3 cubic, 1.5 wendland when 0) */
+  int rheology;         /* enum lsph_rheology (cross) */
+  double mu0_ratio;     /* mu0 / mu_B of the Cross model (1000, eq 20) */
+  double shear_floor;   /* 1/s, floor on the shear rate for Bingham (1e-9) */
+  int free_slip;        /* 1: every boundary free slip, whatever the file says */
+  double cfl, viscous_factor, force_factor; /* eq 28: 0.25, 0.125, 0.25 */
+  double c0;            /* m/s, speed of sound; 0: c0_beta sqrt(g h_max) */
+  double c0_beta;       /* 10 */
+  double h_max;         /* m; 0: max(fluid thickness, fall height) */
+  double alpha_pi, beta_pi; /* eq 10: 0.1, 0.01 */
+  int delta_form;       /* enum lsph_delta_form (marrone) */
+  double delta_xi, delta_eps; /* eqs 7-8: 0.1, 0.01 */
+  double gravity;       /* m/s^2 along -z (9.81) */
+  double density_band;  /* blow-up when |rho/rho0 - 1| exceeds it (0.3) */
+  int reorder_every;    /* steps between sorting particles by cell (20) */
+  /* stopping and output */
+  double end_time;      /* s, --time (0: none) */
+  int until_rest;       /* stop when at rest (see docs/solver.md) */
+  double rest_fraction; /* kinetic energy below this fraction of its peak (0.01) */
+  double rest_time;     /* s, for this long (2) */
+  double max_time;      /* s, hard cap on simulated time with until_rest (600) */
+  double snapshot_every;/* s, 0: none but the final state */
+  double series_every;  /* s, 0: every step */
+} lsph_solver_controls;
+
+void lsph_solver_defaults(lsph_solver_controls *c);
+
+/* ---- a scene in memory ---- */
+
+typedef struct lsph_sim lsph_sim;
+
+/* Copies the particles. dp is the particle spacing of the scene. */
+int lsph_sim_create(int dim, double dp, const lsph_boundary *b, const lsph_fluid *f,
+                    const lsph_materials *mat, const lsph_solver_controls *c,
+                    lsph_sim **out, lsph_error *e);
+void lsph_sim_free(lsph_sim *s);
+
+/* Advance one time step. A blow-up (NaN, density out of band, a particle
+ * through a boundary or out of the domain) fails with LSPH_EDATA and a line
+ * naming step, time, particle and cause; the state before it stays
+ * available through lsph_sim_fluid(s, 1, ...). */
+int lsph_sim_step(lsph_sim *s, lsph_error *e);
+/* Step until time >= t. */
+int lsph_sim_advance_to(lsph_sim *s, double t, lsph_error *e);
+
+/* The particles in their original order: which 0 the current state, 1 the
+ * last state that passed the guards (differs only after a blow-up). */
+int lsph_sim_fluid(const lsph_sim *s, int which, lsph_fluid *out);
+
+typedef struct lsph_sim_stats {
+  double time, dt;         /* current time; the step about to be taken (or last) */
+  int dt_limit;            /* enum lsph_dt_limit of that step */
+  long steps;
+  double h, c0, h_max;
+  double kinetic_energy, max_speed, mass;
+  double momentum[3];
+  double front, rear, front_speed, rear_speed; /* along `direction` */
+  double direction[3];
+  double obstacle_force[3];/* N (N/m in 2D) on kind=1 boundaries */
+  double max_pressure;
+  size_t active_boundary;  /* boundary particles near fluid in the last evaluation */
+} lsph_sim_stats;
+
+/* Statistics of the current state (evaluates it if needed). */
+int lsph_sim_stats_get(lsph_sim *s, lsph_sim_stats *st, lsph_error *e);
+
+/* Mean pressure of the fluid particles whose position lies within radius r
+ * of (x, y, z); NaN if none. For tests and probes. */
+double lsph_sim_probe_pressure(const lsph_sim *s, double x, double y, double z, double r);
+
+/* ---- a pipeline file ---- */
+
+typedef struct lsph_run_request {
+  const char *input;        /* seeded file, "-" for stdin (ignored with resume) */
+  const char *output;       /* run file, "-" for stdout */
+  const char *resume;       /* a checkpoint or run file to continue, or NULL */
+  const char *checkpoint;   /* where checkpoints go, NULL for none */
+  double checkpoint_every;  /* s of wall time between checkpoints (0: none) */
+  int threads;              /* OpenMP threads, 0: the default */
+  int dry_run;              /* estimate only, write nothing */
+  volatile sig_atomic_t *stop; /* set by a signal handler: checkpoint and stop */
+  int argc;
+  char *const *argv;        /* for the file's history */
+  const char *program;
+} lsph_run_request;
+
+typedef struct lsph_run_summary {
+  size_t fluid, boundary, active_boundary;
+  double memory_bytes;
+  double h, c0, h_max, dt0;
+  double est_steps, est_seconds; /* dry run: estimated steps and wall time */
+  double end_time;
+  long steps;
+  char status[256];         /* completed, rest, or the guard message */
+} lsph_run_summary;
+
+/* With resume, the physics controls come from the file; c supplies only the
+ * stopping and output controls (end_time, until_rest, rest_*, max_time,
+ * snapshot_every, series_every). */
+int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *c,
+                  const lsph_log *lg, lsph_run_summary *sum, lsph_error *e);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,139 @@
+/* The terrain of a boundary file as a height function for seeding:
+ * /terrain/elevation (3D, bilinear between cell centres) or
+ * /terrain/profile (2D, linear between samples). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "seed_internal.h"
+
+void seed_terrain_free(seed_terrain *t) {
+  free(t->crs_wkt);
+  lsph_grid_free(&t->elev);
+  free(t->s);
+  free(t->z);
+  free(t->x);
+  free(t->y);
+  memset(t, 0, sizeof *t);
+}
+
+static int read_profile_column(lsph_file *f, const char *name, double **v, size_t *n,
+                               lsph_error *e) {
+  char path[64];
+  snprintf(path, sizeof path, "/terrain/profile/%s", name);
+  size_t dims[1];
+  int st = lsph_file_read_array(f, path, LSPH_F64, 1, dims, (void **)v, e);
+  if (st) return st;
+  if (*n && dims[0] != *n)
+    return lsph_fail(e, LSPH_EDATA, "%s: %s has %zu samples, not %zu", lsph_file_name(f),
+                     path, dims[0], *n);
+  *n = dims[0];
+  return LSPH_OK;
+}
+
+int seed_terrain_load(lsph_file *f, seed_terrain *t, lsph_error *e) {
+  memset(t, 0, sizeof *t);
+  t->name = lsph_file_name(f);
+  lsph_meta m;
+  int st = lsph_file_get_meta(f, &m, e);
+  if (st) return st;
+  t->dim = m.dim;
+  memcpy(t->origin, m.origin, sizeof t->origin);
+  t->dp = m.spacing;
+  t->crs_wkt = m.crs_wkt;
+  if (t->dim == 3) {
+    if ((st = lsph_file_require(f, "/terrain/elevation", "boundary", e)) ||
+        (st = lsph_file_read_grid(f, "/terrain/elevation", &t->elev, e))) {
+      seed_terrain_free(t);
+      return st;
+    }
+    if (t->elev.gt[2] != 0 || t->elev.gt[4] != 0 || !(t->elev.gt[1] > 0) ||
+        !(t->elev.gt[5] < 0)) {
+      seed_terrain_free(t);
+      return lsph_fail(e, LSPH_EDATA, "%s: /terrain/elevation is not a north-up grid",
+                       lsph_file_name(f));
+    }
+    return LSPH_OK;
+  }
+  if ((st = lsph_file_require(f, "/terrain/profile", "2D boundary", e)) ||
+      (st = read_profile_column(f, "s", &t->s, &t->np, e)) ||
+      (st = read_profile_column(f, "z", &t->z, &t->np, e)) ||
+      (st = read_profile_column(f, "x", &t->x, &t->np, e)) ||
+      (st = read_profile_column(f, "y", &t->y, &t->np, e))) {
+    seed_terrain_free(t);
+    return st;
+  }
+  if (t->np < 2) {
+    seed_terrain_free(t);
+    return lsph_fail(e, LSPH_EDATA, "%s: /terrain/profile has fewer than 2 samples",
+                     lsph_file_name(f));
+  }
+  for (size_t i = 1; i < t->np; i++)
+    if (!(t->s[i] > t->s[i - 1])) {
+      seed_terrain_free(t);
+      return lsph_fail(e, LSPH_EDATA,
+                       "%s: /terrain/profile/s does not increase (sample %zu)",
+                       lsph_file_name(f), i);
+    }
+  return LSPH_OK;
+}
+
+/* Segment of the profile holding s: index a with s[a] <= s <= s[a+1];
+ * -1 outside. */
+static long profile_segment(const seed_terrain *t, double s) {
+  if (!(s >= t->s[0] && s <= t->s[t->np - 1])) return -1;
+  size_t lo = 0, hi = t->np - 1;
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (t->s[mid] <= s) lo = mid;
+    else hi = mid;
+  }
+  return (long)lo;
+}
+
+static double profile_lerp(const seed_terrain *t, const double *v, double s) {
+  long a = profile_segment(t, s);
+  if (a < 0) return NAN;
+  double u = (s - t->s[a]) / (t->s[a + 1] - t->s[a]);
+  return v[a] + u * (v[a + 1] - v[a]);
+}
+
+double seed_terrain_z(const seed_terrain *t, double x, double y) {
+  if (t->dim == 2) return profile_lerp(t, t->z, x) - t->origin[2];
+  return lsph_grid_sample(&t->elev, x + t->origin[0], y + t->origin[1]) - t->origin[2];
+}
+
+double seed_terrain_nz(const seed_terrain *t, double x, double y) {
+  if (t->dim == 2) {
+    long a = profile_segment(t, x);
+    if (a < 0) return NAN;
+    double g = (t->z[a + 1] - t->z[a]) / (t->s[a + 1] - t->s[a]);
+    return 1.0 / sqrt(1.0 + g * g);
+  }
+  double z0 = seed_terrain_z(t, x, y);
+  if (isnan(z0)) return NAN;
+  double hx = t->elev.gt[1], hy = -t->elev.gt[5];
+  double g[2];
+  for (int d = 0; d < 2; d++) {
+    double h = d ? hy : hx;
+    double zp = d ? seed_terrain_z(t, x, y + h) : seed_terrain_z(t, x + h, y);
+    double zm = d ? seed_terrain_z(t, x, y - h) : seed_terrain_z(t, x - h, y);
+    if (!isnan(zp) && !isnan(zm)) g[d] = (zp - zm) / (2 * h);
+    else if (!isnan(zp)) g[d] = (zp - z0) / h;
+    else if (!isnan(zm)) g[d] = (z0 - zm) / h;
+    else g[d] = 0;
+  }
+  return 1.0 / sqrt(1.0 + g[0] * g[0] + g[1] * g[1]);
+}
+
+void seed_terrain_crs_xy(const seed_terrain *t, double x, double y, double *cx,
+                         double *cy) {
+  if (t->dim == 2) {
+    *cx = profile_lerp(t, t->x, x);
+    *cy = profile_lerp(t, t->y, x);
+    return;
+  }
+  *cx = x + t->origin[0];
+  *cy = y + t->origin[1];
+}

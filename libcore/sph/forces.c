@@ -1,0 +1,269 @@
+/* The fluid passes of one evaluation, each a gather over neighbours (no
+ * scattered sums, so results do not depend on the thread count):
+ *  1. pressure from the Tait EOS (eq 11);
+ *  2. velocity gradient (fluid + friction walls with the Adami no-slip
+ *     velocity), strain rate, effective viscosity, viscous stress
+ *     tau = 2 mu_eff D' (D' the deviatoric strain rate), and the renormalised
+ *     density gradient for delta-SPH;
+ *  3. the rates: continuity with delta-SPH (eqs 7-8) and momentum (eqs 9-10,
+ *     23-24) with gravity. */
+#include <math.h>
+
+#include "eos.h"
+#include "rheology.h"
+#include "state.h"
+
+void sph_fluid_pressure(lsph_sim *s) {
+  sph_fluid_state *f = &s->f;
+  const double c0 = s->c0;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < f->n; i++)
+    f->p[i] = sph_eos_pressure(f->rho[i], s->mat[f->mat[i]].rho0, c0);
+}
+
+/* Solve M^T g = r for a 3x3 M (2D: the x-z block); 0 when ill-conditioned. */
+static void renormalise(int dim, double M[3][3], const double r[3], double g[3]) {
+  g[0] = g[1] = g[2] = 0.0;
+  if (dim == 2) {
+    double a = M[0][0], b = M[0][2], c = M[2][0], d = M[2][2];
+    double det = a * d - b * c;
+    if (fabs(det) < 0.05) return;
+    /* M^T = [[a c],[b d]] */
+    g[0] = (d * r[0] - c * r[2]) / det;
+    g[2] = (-b * r[0] + a * r[2]) / det;
+    return;
+  }
+  double T[3][3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) T[i][j] = M[j][i];
+  double c00 = T[1][1] * T[2][2] - T[1][2] * T[2][1];
+  double c01 = T[1][2] * T[2][0] - T[1][0] * T[2][2];
+  double c02 = T[1][0] * T[2][1] - T[1][1] * T[2][0];
+  double det = T[0][0] * c00 + T[0][1] * c01 + T[0][2] * c02;
+  if (fabs(det) < 0.02) return;
+  double inv[3][3];
+  inv[0][0] = c00;
+  inv[1][0] = c01;
+  inv[2][0] = c02;
+  inv[0][1] = T[0][2] * T[2][1] - T[0][1] * T[2][2];
+  inv[1][1] = T[0][0] * T[2][2] - T[0][2] * T[2][0];
+  inv[2][1] = T[0][1] * T[2][0] - T[0][0] * T[2][1];
+  inv[0][2] = T[0][1] * T[1][2] - T[0][2] * T[1][1];
+  inv[1][2] = T[0][2] * T[1][0] - T[0][0] * T[1][2];
+  inv[2][2] = T[0][0] * T[1][1] - T[0][1] * T[1][0];
+  for (int i = 0; i < 3; i++)
+    g[i] = (inv[i][0] * r[0] + inv[i][1] * r[1] + inv[i][2] * r[2]) / det;
+}
+
+void sph_fluid_gradients(lsph_sim *s) {
+  sph_fluid_state *f = &s->f;
+  const sph_boundary_state *b = &s->b;
+  const sph_cells *g = &s->cells;
+  const sph_kernel *k = &s->k;
+  const int dim = s->dim;
+  const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
+  const int wall_shear = !s->c.free_slip;
+  const double ratio = s->c.mu0_ratio, floor_ = s->c.shear_floor;
+  const int model = s->c.rheology;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (size_t i = 0; i < f->n; i++) {
+    const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
+    const double vi[3] = {f->vx[i], f->vy[i], f->vz[i]};
+    const double ri = f->rho[i];
+    double G[3][3] = {{0}}, M[3][3] = {{0}}, gr[3] = {0, 0, 0};
+    size_t around[27];
+    int na = sph_cells_around(g, g->fcell[i], around);
+    for (int q = 0; q < na; q++) {
+      size_t c = around[q];
+      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
+        size_t j = g->fitem[t];
+        if (j == i) continue;
+        double dx[3] = {xi - f->x[j], yi - f->y[j], zi - f->z[j]};
+        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+        if (r2 >= k->support2) continue;
+        double F = sph_kernel_f(k, sqrt(r2));
+        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+        double Vj = f->m[j] / f->rho[j];
+        double dv[3] = {f->vx[j] - vi[0], f->vy[j] - vi[1], f->vz[j] - vi[2]};
+        for (int a = 0; a < 3; a++)
+          for (int bb = 0; bb < 3; bb++) G[a][bb] += Vj * dv[a] * gw[bb];
+        if (marrone) {
+          double dr = Vj * (f->rho[j] - ri);
+          for (int a = 0; a < 3; a++) {
+            gr[a] += dr * gw[a];
+            for (int bb = 0; bb < 3; bb++) M[a][bb] -= Vj * dx[a] * gw[bb];
+          }
+        }
+      }
+      for (size_t j = g->bstart[c]; j < g->bend[c]; j++) {
+        double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
+        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+        if (r2 >= k->support2) continue;
+        double F = sph_kernel_f(k, sqrt(r2));
+        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+        double Vj = b->vol[j];
+        if (wall_shear && b->friction[j]) {
+          double dv[3] = {b->vx[j] - vi[0], b->vy[j] - vi[1], b->vz[j] - vi[2]};
+          for (int a = 0; a < 3; a++)
+            for (int bb = 0; bb < 3; bb++) G[a][bb] += Vj * dv[a] * gw[bb];
+        }
+        if (marrone) {
+          double dr = Vj * (b->rho[j] - ri);
+          for (int a = 0; a < 3; a++) {
+            gr[a] += dr * gw[a];
+            for (int bb = 0; bb < 3; bb++) M[a][bb] -= Vj * dx[a] * gw[bb];
+          }
+        }
+      }
+    }
+    /* strain rate D = (G + G^T)/2, deviatoric in the space dimension */
+    double D[T_N];
+    D[T_XX] = G[0][0];
+    D[T_YY] = dim == 2 ? 0.0 : G[1][1];
+    D[T_ZZ] = G[2][2];
+    D[T_XY] = dim == 2 ? 0.0 : 0.5 * (G[0][1] + G[1][0]);
+    D[T_XZ] = 0.5 * (G[0][2] + G[2][0]);
+    D[T_YZ] = dim == 2 ? 0.0 : 0.5 * (G[1][2] + G[2][1]);
+    double tr = (D[T_XX] + D[T_YY] + D[T_ZZ]) / dim;
+    D[T_XX] -= tr;
+    D[T_ZZ] -= tr;
+    if (dim == 3) D[T_YY] -= tr;
+    double dd = D[T_XX] * D[T_XX] + D[T_YY] * D[T_YY] + D[T_ZZ] * D[T_ZZ] +
+                2.0 * (D[T_XY] * D[T_XY] + D[T_XZ] * D[T_XZ] + D[T_YZ] * D[T_YZ]);
+    double gdot = sqrt(2.0 * dd);
+    const sph_material_row *mr = &s->mat[f->mat[i]];
+    double tau_y = sph_yield_stress(mr->cohesion, mr->tan_phi, f->p[i]);
+    double mu = sph_effective_viscosity(model, mr->mu_b, ratio, floor_, tau_y, gdot);
+    f->gdot[i] = gdot;
+    f->mu[i] = mu;
+    for (int t = 0; t < T_N; t++) f->tau[t][i] = 2.0 * mu * D[t];
+    if (marrone) {
+      double gg[3];
+      renormalise(dim, M, gr, gg);
+      f->grho[0][i] = gg[0];
+      f->grho[1][i] = gg[1];
+      f->grho[2][i] = gg[2];
+    }
+  }
+}
+
+/* tau . v for a symmetric tensor stored as components. */
+static inline void tensor_dot(const double t[T_N], const double v[3], double out[3]) {
+  out[0] = t[T_XX] * v[0] + t[T_XY] * v[1] + t[T_XZ] * v[2];
+  out[1] = t[T_XY] * v[0] + t[T_YY] * v[1] + t[T_YZ] * v[2];
+  out[2] = t[T_XZ] * v[0] + t[T_YZ] * v[1] + t[T_ZZ] * v[2];
+}
+
+void sph_fluid_rates(lsph_sim *s) {
+  sph_fluid_state *f = &s->f;
+  const sph_boundary_state *b = &s->b;
+  const sph_cells *g = &s->cells;
+  const sph_kernel *k = &s->k;
+  const double h = k->h, h2 = h * h;
+  const double c0 = s->c0;
+  const double alpha = s->c.alpha_pi, beta = s->c.beta_pi;
+  const int delta = s->c.delta_form != LSPH_DELTA_NONE;
+  const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
+  const double dcoef = s->c.delta_xi * h * c0, deps = s->c.delta_eps * h2;
+  const int wall_shear = !s->c.free_slip;
+  const double grav = s->gravity;
+  int viscous = 0;
+  for (size_t q = 0; q < s->nmat; q++)
+    if (s->mat[q].mu_b > 0) viscous = 1;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (size_t i = 0; i < f->n; i++) {
+    const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
+    const double vi[3] = {f->vx[i], f->vy[i], f->vz[i]};
+    const double ri = f->rho[i], rho0i = s->mat[f->mat[i]].rho0;
+    const double Pi = f->p[i] / (ri * ri);
+    const double ci = sph_eos_sound(ri, rho0i, c0);
+    double ti[T_N];
+    for (int t = 0; t < T_N; t++) ti[t] = f->tau[t][i] / (ri * ri);
+    const double gi[3] = {marrone ? f->grho[0][i] : 0, marrone ? f->grho[1][i] : 0,
+                          marrone ? f->grho[2][i] : 0};
+    double acc[3] = {0, 0, 0}, drho = 0.0;
+    double best_r2 = INFINITY, gap = INFINITY;
+    size_t around[27];
+    int na = sph_cells_around(g, g->fcell[i], around);
+    for (int q = 0; q < na; q++) {
+      size_t c = around[q];
+      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
+        size_t j = g->fitem[t];
+        if (j == i) continue;
+        double dx[3] = {xi - f->x[j], yi - f->y[j], zi - f->z[j]};
+        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+        if (r2 >= k->support2) continue;
+        double F = sph_kernel_f(k, sqrt(r2));
+        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+        double rj = f->rho[j], mj = f->m[j];
+        double vij[3] = {vi[0] - f->vx[j], vi[1] - f->vy[j], vi[2] - f->vz[j]};
+        drho += mj * (vij[0] * gw[0] + vij[1] * gw[1] + vij[2] * gw[2]);
+        if (delta) {
+          double psi = 2.0 * (rj - ri);
+          if (marrone)
+            psi += (gi[0] + f->grho[0][j]) * dx[0] + (gi[1] + f->grho[1][j]) * dx[1] +
+                   (gi[2] + f->grho[2][j]) * dx[2];
+          drho -= dcoef * psi * r2 * F / (r2 + deps) * (mj / rj);
+        }
+        double vr = vij[0] * dx[0] + vij[1] * dx[1] + vij[2] * dx[2];
+        double Pij = 0.0;
+        if (vr < 0.0) {
+          double phi = h * vr / (r2 + 0.01 * h2);
+          double cj = sph_eos_sound(rj, s->mat[f->mat[j]].rho0, c0);
+          Pij = (-alpha * 0.5 * (ci + cj) * phi + beta * phi * phi) / (0.5 * (ri + rj));
+        }
+        double coef = mj * (Pi + f->p[j] / (rj * rj) + Pij);
+        acc[0] -= coef * gw[0];
+        acc[1] -= coef * gw[1];
+        acc[2] -= coef * gw[2];
+        if (viscous) {
+          double S[T_N], o[3];
+          double irj2 = 1.0 / (rj * rj);
+          for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + f->tau[tt][j] * irj2;
+          tensor_dot(S, gw, o);
+          acc[0] += mj * o[0];
+          acc[1] += mj * o[1];
+          acc[2] += mj * o[2];
+        }
+      }
+      for (size_t j = g->bstart[c]; j < g->bend[c]; j++) {
+        double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
+        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+        if (r2 >= k->support2) continue;
+        if (b->layer[j] == 0 && r2 < best_r2) {
+          best_r2 = r2;
+          gap = dx[0] * b->nx[j] + dx[1] * b->ny[j] + dx[2] * b->nz[j];
+        }
+        double F = sph_kernel_f(k, sqrt(r2));
+        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+        double rb = b->rho[j], mb = b->rho0[j] * b->vol[j];
+        drho += mb * (vi[0] * gw[0] + vi[1] * gw[1] + vi[2] * gw[2]);
+        double vr = vi[0] * dx[0] + vi[1] * dx[1] + vi[2] * dx[2];
+        double Pib = 0.0;
+        if (vr < 0.0) {
+          double phi = h * vr / (r2 + 0.01 * h2);
+          double cb = sph_eos_sound(rb, b->rho0[j], c0);
+          Pib = (-alpha * 0.5 * (ci + cb) * phi + beta * phi * phi) / (0.5 * (ri + rb));
+        }
+        double coef = mb * (Pi + b->p[j] / (rb * rb) + Pib);
+        acc[0] -= coef * gw[0];
+        acc[1] -= coef * gw[1];
+        acc[2] -= coef * gw[2];
+        if (viscous && wall_shear && b->friction[j]) {
+          double S[T_N], o[3];
+          double irb2 = 1.0 / (rb * rb);
+          for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] * irb2;
+          tensor_dot(S, gw, o);
+          acc[0] += mb * o[0];
+          acc[1] += mb * o[1];
+          acc[2] += mb * o[2];
+        }
+      }
+    }
+    f->ax[i] = acc[0];
+    f->ay[i] = acc[1];
+    f->az[i] = acc[2] - grav;
+    f->drho[i] = drho;
+    f->wall_gap[i] = gap;
+  }
+}

@@ -1,0 +1,80 @@
+/* Blow-up detection. A state is refused when a value is not finite, a
+ * density leaves the band |rho/rho0 - 1| <= density_band, a particle is more
+ * than dp/2 behind the surface layer of the boundary next to it (it went
+ * through), or a particle leaves the domain (the boundary's box widened by
+ * two kernel supports sideways and one below; no limit above). The message
+ * names the step, the time, the particle (its row in /fluid) and the cause;
+ * the lowest row is named when several fail. */
+#include <math.h>
+#include <stdio.h>
+
+#include "state.h"
+
+static int blow_up(lsph_sim *s, size_t i, const char *cause, lsph_error *e) {
+  const sph_fluid_state *f = &s->f;
+  return lsph_fail(e, LSPH_EDATA,
+                   "blow-up at step %ld, t = %.6g s: fluid particle %lld %s "
+                   "(at %.4g, %.4g, %.4g)",
+                   s->steps, s->time, (long long)f->id[i], cause, f->x[i], f->y[i],
+                   f->z[i]);
+}
+
+int sph_guard_finite(lsph_sim *s, const char *stage, lsph_error *e) {
+  const sph_fluid_state *f = &s->f;
+  size_t bad = (size_t)-1;
+  int why = 0;
+  for (size_t i = 0; i < f->n; i++) {
+    int w = 0;
+    if (!isfinite(f->x[i]) || !isfinite(f->y[i]) || !isfinite(f->z[i]) ||
+        !isfinite(f->vx[i]) || !isfinite(f->vy[i]) || !isfinite(f->vz[i]) ||
+        !isfinite(f->rho[i]))
+      w = 1;
+    else if (s->has_domain &&
+             (f->x[i] < s->dom_lo[0] || f->x[i] > s->dom_hi[0] ||
+              f->y[i] < s->dom_lo[1] || f->y[i] > s->dom_hi[1] || f->z[i] < s->dom_lo[2]))
+      w = 2;
+    if (w && (bad == (size_t)-1 || f->id[i] < f->id[bad])) {
+      bad = i;
+      why = w;
+    }
+  }
+  if (bad == (size_t)-1) return LSPH_OK;
+  char cause[96];
+  snprintf(cause, sizeof cause, "%s%s%s",
+           why == 1 ? "has a non-finite position, velocity or density" : "left the domain",
+           stage ? " in the " : "", stage ? stage : "");
+  return blow_up(s, bad, cause, e);
+}
+
+int sph_guard_state(lsph_sim *s, lsph_error *e) {
+  const sph_fluid_state *f = &s->f;
+  const double band = s->c.density_band, gap = -0.5 * s->dp;
+  size_t bad = (size_t)-1;
+  int why = 0;
+  for (size_t i = 0; i < f->n; i++) {
+    int w = 0;
+    double r = f->rho[i] / s->mat[f->mat[i]].rho0 - 1.0;
+    if (!isfinite(f->ax[i]) || !isfinite(f->ay[i]) || !isfinite(f->az[i]) ||
+        !isfinite(f->drho[i]) || !isfinite(f->p[i]))
+      w = 1;
+    else if (fabs(r) > band)
+      w = 2;
+    else if (f->wall_gap[i] < gap)
+      w = 3;
+    if (w && (bad == (size_t)-1 || f->id[i] < f->id[bad])) {
+      bad = i;
+      why = w;
+    }
+  }
+  if (bad == (size_t)-1) return LSPH_OK;
+  char cause[128];
+  if (why == 1)
+    snprintf(cause, sizeof cause, "has a non-finite acceleration or pressure");
+  else if (why == 2)
+    snprintf(cause, sizeof cause, "has density %.4g kg/m^3, outside %.0f%% of rho0",
+             f->rho[bad], 100.0 * band);
+  else
+    snprintf(cause, sizeof cause, "went through the boundary (%.3g m behind its surface)",
+             -f->wall_gap[bad]);
+  return blow_up(s, bad, cause, e);
+}

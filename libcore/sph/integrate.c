@@ -1,0 +1,88 @@
+/* Predictor-corrector, paper eqs (25)-(27), with positions moved alongside:
+ *   predictor:  rho* = rho^n + dt/2 drho^n,  v* = v^n + dt/2 a^n,
+ *               x* = x^n + dt/2 v^n;           evaluate the rates at *;
+ *   corrector:  rho' = rho^n + dt/2 drho*,   v' = v^n + dt/2 a*,
+ *               x' = x^n + dt/2 v';
+ *   final:      rho^{n+1} = 2 rho' - rho^n,  v^{n+1} = 2 v' - v^n,
+ *               x^{n+1} = 2 x' - x^n = x^n + dt (v^n + v^{n+1}) / 2.
+ * The rates at n come from the evaluation the step began with. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "state.h"
+
+int sph_integrate(lsph_sim *s, double dt, lsph_error *e) {
+  sph_fluid_state *f = &s->f;
+  const size_t n = f->n;
+  const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; i++) {
+    f->x0[i] = f->x[i];
+    f->y0[i] = f->y[i];
+    f->z0[i] = f->z[i];
+    f->vx0[i] = f->vx[i];
+    f->vy0[i] = f->vy[i];
+    f->vz0[i] = f->vz[i];
+    f->rho_0[i] = f->rho[i];
+    f->x[i] += hdt * f->vx[i];
+    f->y[i] += hdt * f->vy[i];
+    f->z[i] += hdt * f->vz[i];
+    f->vx[i] += hdt * f->ax[i];
+    f->vy[i] += hdt * f->ay[i];
+    f->vz[i] += hdt * f->az[i];
+    f->rho[i] += hdt * f->drho[i];
+  }
+  s->have_good = 1;
+  s->good_time = s->time;
+  int rc = sph_guard_finite(s, "predictor", e);
+  if (rc) return rc;
+  rc = sph_evaluate(s, 0, e);
+  if (rc) return rc;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; i++) {
+    double vx = f->vx0[i] + hdt * f->ax[i];
+    double vy = f->vy0[i] + hdt * f->ay[i];
+    double vz = f->vz0[i] + hdt * f->az[i];
+    double rh = f->rho_0[i] + hdt * f->drho[i];
+    f->x[i] = f->x0[i] + dt * vx;
+    f->y[i] = f->y0[i] + dt * vy;
+    f->z[i] = f->z0[i] + dt * vz;
+    f->vx[i] = 2.0 * vx - f->vx0[i];
+    f->vy[i] = 2.0 * vy - f->vy0[i];
+    f->vz[i] = 2.0 * vz - f->vz0[i];
+    f->rho[i] = 2.0 * rh - f->rho_0[i];
+  }
+  if (s->dim == 2)
+    for (size_t i = 0; i < n; i++) f->y[i] = f->vy[i] = 0.0;
+  s->time += dt;
+  s->steps++;
+  s->evaluated = 0;
+  return LSPH_OK;
+}
+
+/* Sort the fluid arrays into cell order (the order of the last binning). */
+void sph_reorder(lsph_sim *s) {
+  sph_fluid_state *f = &s->f;
+  const size_t n = f->n;
+  if (!n || !s->cells.fitem) return;
+  const size_t *ord = s->cells.fitem;
+  double *tmp = s->scratch;
+#define PERMUTE_D(a)                                          \
+  do {                                                        \
+    for (size_t k = 0; k < n; k++) tmp[k] = f->a[ord[k]];     \
+    memcpy(f->a, tmp, n * sizeof *tmp);                       \
+  } while (0)
+  PERMUTE_D(x); PERMUTE_D(y); PERMUTE_D(z);
+  PERMUTE_D(vx); PERMUTE_D(vy); PERMUTE_D(vz);
+  PERMUTE_D(rho); PERMUTE_D(m);
+  PERMUTE_D(x0); PERMUTE_D(y0); PERMUTE_D(z0);
+  PERMUTE_D(vx0); PERMUTE_D(vy0); PERMUTE_D(vz0); PERMUTE_D(rho_0);
+#undef PERMUTE_D
+  int64_t *ti = (int64_t *)tmp;
+  for (size_t k = 0; k < n; k++) ti[k] = f->id[ord[k]];
+  memcpy(f->id, ti, n * sizeof *ti);
+  int32_t *tm = (int32_t *)tmp;
+  for (size_t k = 0; k < n; k++) tm[k] = f->mat[ord[k]];
+  memcpy(f->mat, tm, n * sizeof *tm);
+  s->evaluated = 0;
+}

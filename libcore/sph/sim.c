@@ -1,0 +1,456 @@
+/* A scene in memory: set-up (kernel, c0, lattice, domain, travel direction),
+ * one evaluation of the rates, one step, and the statistics of a state. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "eos.h"
+#include "state.h"
+
+#define MAX_GRID_CELLS ((size_t)1 << 27)
+
+void lsph_solver_defaults(lsph_solver_controls *c) {
+  memset(c, 0, sizeof *c);
+  c->kernel = LSPH_KERNEL_CUBIC;
+  c->h_factor = 0.0;
+  c->rheology = LSPH_RHEO_CROSS;
+  c->mu0_ratio = 1000.0;
+  c->shear_floor = 1e-9;
+  c->cfl = 0.25;
+  c->viscous_factor = 0.125;
+  c->force_factor = 0.25;
+  c->c0_beta = 10.0;
+  c->alpha_pi = 0.1;
+  c->beta_pi = 0.01;
+  c->delta_form = LSPH_DELTA_MARRONE;
+  c->delta_xi = 0.1;
+  c->delta_eps = 0.01;
+  c->gravity = 9.81;
+  c->density_band = 0.3;
+  c->reorder_every = 20;
+  c->rest_fraction = 0.01;
+  c->rest_time = 2.0;
+  c->max_time = 600.0;
+}
+
+static void fluid_free(sph_fluid_state *f) {
+  double **d[] = {&f->x, &f->y, &f->z, &f->vx, &f->vy, &f->vz, &f->rho, &f->m,
+                  &f->x0, &f->y0, &f->z0, &f->vx0, &f->vy0, &f->vz0, &f->rho_0,
+                  &f->p, &f->ax, &f->ay, &f->az, &f->drho, &f->mu, &f->gdot,
+                  &f->grho[0], &f->grho[1], &f->grho[2], &f->wall_gap,
+                  &f->tau[0], &f->tau[1], &f->tau[2], &f->tau[3], &f->tau[4], &f->tau[5]};
+  for (size_t k = 0; k < sizeof d / sizeof *d; k++) free(*d[k]);
+  free(f->mat);
+  free(f->id);
+  memset(f, 0, sizeof *f);
+}
+
+static int fluid_alloc(sph_fluid_state *f, size_t n) {
+  memset(f, 0, sizeof *f);
+  f->n = n;
+  size_t m = n ? n : 1;
+  double **d[] = {&f->x, &f->y, &f->z, &f->vx, &f->vy, &f->vz, &f->rho, &f->m,
+                  &f->x0, &f->y0, &f->z0, &f->vx0, &f->vy0, &f->vz0, &f->rho_0,
+                  &f->p, &f->ax, &f->ay, &f->az, &f->drho, &f->mu, &f->gdot,
+                  &f->grho[0], &f->grho[1], &f->grho[2], &f->wall_gap,
+                  &f->tau[0], &f->tau[1], &f->tau[2], &f->tau[3], &f->tau[4], &f->tau[5]};
+  int bad = 0;
+  for (size_t k = 0; k < sizeof d / sizeof *d; k++)
+    if (!(*d[k] = calloc(m, sizeof(double)))) bad = 1;
+  if (!(f->mat = calloc(m, sizeof *f->mat))) bad = 1;
+  if (!(f->id = calloc(m, sizeof *f->id))) bad = 1;
+  if (bad) fluid_free(f);
+  return bad ? -1 : 0;
+}
+
+static void boundary_free(sph_boundary_state *b) {
+  double **d[] = {&b->x, &b->y, &b->z, &b->nx, &b->ny, &b->nz, &b->vol, &b->p, &b->rho,
+                  &b->rho0, &b->vx, &b->vy, &b->vz, &b->sumw, &b->tau[0], &b->tau[1],
+                  &b->tau[2], &b->tau[3], &b->tau[4], &b->tau[5]};
+  for (size_t k = 0; k < sizeof d / sizeof *d; k++) free(*d[k]);
+  free(b->kind);
+  free(b->friction);
+  free(b->layer);
+  free(b->key);
+  memset(b, 0, sizeof *b);
+}
+
+static int boundary_alloc(sph_boundary_state *b, size_t n) {
+  memset(b, 0, sizeof *b);
+  b->n = n;
+  size_t m = n ? n : 1;
+  double **d[] = {&b->x, &b->y, &b->z, &b->nx, &b->ny, &b->nz, &b->vol, &b->p, &b->rho,
+                  &b->rho0, &b->vx, &b->vy, &b->vz, &b->sumw, &b->tau[0], &b->tau[1],
+                  &b->tau[2], &b->tau[3], &b->tau[4], &b->tau[5]};
+  int bad = 0;
+  for (size_t k = 0; k < sizeof d / sizeof *d; k++)
+    if (!(*d[k] = calloc(m, sizeof(double)))) bad = 1;
+  if (!(b->kind = calloc(m, 1)) || !(b->friction = calloc(m, 1)) ||
+      !(b->layer = calloc(m, 1)) || !(b->key = calloc(m, sizeof *b->key)))
+    bad = 1;
+  if (bad) boundary_free(b);
+  return bad ? -1 : 0;
+}
+
+void lsph_sim_free(lsph_sim *s) {
+  if (!s) return;
+  fluid_free(&s->f);
+  boundary_free(&s->b);
+  sph_cells_free(&s->cells);
+  free(s->mat);
+  free(s->perm);
+  free(s->scratch);
+  free(s);
+}
+
+static int build_cells(lsph_sim *s, lsph_error *e) {
+  const sph_fluid_state *f = &s->f;
+  const sph_boundary_state *b = &s->b;
+  return sph_cells_build(&s->cells, &s->lat, f->n, f->x, f->y, f->z, b->n, b->key, b->x,
+                         b->y, b->z, MAX_GRID_CELLS, e);
+}
+
+int sph_evaluate(lsph_sim *s, int record, lsph_error *e) {
+  int rc = build_cells(s, e);
+  if (rc) return rc;
+  sph_fluid_pressure(s);
+  sph_wall_extrapolate(s);
+  sph_fluid_gradients(s);
+  sph_wall_stress(s);
+  sph_fluid_rates(s);
+  if (record) sph_wall_obstacle_force(s, s->obstacle_force);
+  return LSPH_OK;
+}
+
+/* Travel direction at the start: the mean horizontal part of the surface
+ * normals of the boundary under the mass (it points downhill); none on
+ * flat ground. */
+static void initial_direction(lsph_sim *s) {
+  const sph_cells *g = &s->cells;
+  const sph_boundary_state *b = &s->b;
+  double sx = 0, sy = 0;
+  size_t cnt = 0;
+  for (size_t q = 0; q < g->nbactive; q++) {
+    size_t j = g->bactive[q];
+    if (b->layer[j] != 0 || b->sumw[j] <= 0) continue;
+    if (b->kind[j] != LSPH_BND_TERRAIN && b->nz[j] < 0.5) continue;
+    sx += b->nx[j];
+    sy += b->ny[j];
+    cnt++;
+  }
+  s->direction[0] = 1.0;
+  s->direction[1] = s->direction[2] = 0.0;
+  s->direction_fixed = 0;
+  if (!cnt) return;
+  sx /= (double)cnt;
+  sy /= (double)cnt;
+  double m = sqrt(sx * sx + sy * sy);
+  if (m > 0.0175) { /* about 1 degree */
+    s->direction[0] = sx / m;
+    s->direction[1] = sy / m;
+    s->direction_fixed = 1;
+  }
+}
+
+int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_fluid *fin,
+                    const lsph_materials *mat, const lsph_solver_controls *c,
+                    lsph_sim **out, lsph_error *e) {
+  *out = NULL;
+  if (dim != 2 && dim != 3) return lsph_fail(e, LSPH_EDATA, "scene: dim %d is not 2 or 3", dim);
+  if (!(dp > 0)) return lsph_fail(e, LSPH_EDATA, "scene: particle spacing %g is not positive", dp);
+  if (!fin || !fin->n) return lsph_fail(e, LSPH_EDATA, "scene: no fluid particles");
+  if (!mat || !mat->n) return lsph_fail(e, LSPH_EDATA, "scene: no materials");
+  for (size_t q = 0; q < mat->n; q++) {
+    if (!(mat->m[q].density > 0) || mat->m[q].viscosity < 0 || mat->m[q].cohesion < 0 ||
+        !(mat->m[q].friction_angle_deg >= 0 && mat->m[q].friction_angle_deg < 90))
+      return lsph_fail(e, LSPH_EDATA,
+                       "materials: row %zu (%s) has density %g, viscosity %g, cohesion %g, "
+                       "friction angle %g",
+                       q, mat->m[q].name, mat->m[q].density, mat->m[q].viscosity,
+                       mat->m[q].cohesion, mat->m[q].friction_angle_deg);
+  }
+  for (size_t i = 0; i < fin->n; i++)
+    if (fin->material[i] < 0 || (size_t)fin->material[i] >= mat->n)
+      return lsph_fail(e, LSPH_EDATA, "fluid: particle %zu has material %d, not a row of the "
+                       "%zu materials", i, fin->material[i], mat->n);
+  if (!(c->cfl > 0) || !(c->viscous_factor > 0) || !(c->force_factor > 0))
+    return lsph_fail(e, LSPH_EUSAGE, "controls: time-step factors must be positive");
+  lsph_sim *s = calloc(1, sizeof *s);
+  if (!s) return lsph_fail(e, LSPH_ENOMEM, "scene: out of memory");
+  s->dim = dim;
+  s->dp = dp;
+  s->c = *c;
+  if (s->c.reorder_every <= 0) s->c.reorder_every = 20;
+  s->gravity = c->gravity;
+  double hf = c->h_factor > 0 ? c->h_factor : (c->kernel == LSPH_KERNEL_WENDLAND ? 1.5 : 1.3);
+  s->c.h_factor = hf;
+  sph_kernel_init(&s->k, c->kernel, dim, hf * dp);
+  s->nmat = mat->n;
+  s->mat = calloc(mat->n, sizeof *s->mat);
+  size_t nb = bin ? bin->n : 0, nf = fin->n;
+  if (!s->mat || fluid_alloc(&s->f, nf) || boundary_alloc(&s->b, nb) ||
+      !(s->perm = calloc(nb + nf + 1, sizeof *s->perm)) ||
+      !(s->scratch = calloc(nb + nf + 1, sizeof *s->scratch))) {
+    lsph_sim_free(s);
+    return lsph_fail(e, LSPH_ENOMEM, "scene: out of memory for %zu particles", nb + nf);
+  }
+  for (size_t q = 0; q < mat->n; q++) {
+    s->mat[q].rho0 = mat->m[q].density;
+    s->mat[q].mu_b = mat->m[q].viscosity;
+    s->mat[q].cohesion = mat->m[q].cohesion;
+    s->mat[q].tan_phi = tan(mat->m[q].friction_angle_deg * M_PI / 180.0);
+  }
+  /* h_max: the larger of the mass's thickness and its fall height to the
+   * lowest surface boundary particle */
+  double fz0 = INFINITY, fz1 = -INFINITY, bz0 = INFINITY;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (size_t i = 0; i < nf; i++) {
+    double p[3] = {fin->x[i], dim == 2 ? 0.0 : fin->y[i], fin->z[i]};
+    for (int a = 0; a < 3; a++) {
+      if (!isfinite(p[a]))
+        return lsph_sim_free(s), lsph_fail(e, LSPH_EDATA, "fluid: particle %zu has a non-finite position", i);
+      if (p[a] < lo[a]) lo[a] = p[a];
+      if (p[a] > hi[a]) hi[a] = p[a];
+    }
+    if (fin->z[i] < fz0) fz0 = fin->z[i];
+    if (fin->z[i] > fz1) fz1 = fin->z[i];
+  }
+  double blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (size_t i = 0; i < nb; i++) {
+    double p[3] = {bin->x[i], dim == 2 ? 0.0 : bin->y[i], bin->z[i]};
+    for (int a = 0; a < 3; a++) {
+      if (!isfinite(p[a]))
+        return lsph_sim_free(s), lsph_fail(e, LSPH_EDATA, "boundary: particle %zu has a non-finite position", i);
+      if (p[a] < blo[a]) blo[a] = p[a];
+      if (p[a] > bhi[a]) bhi[a] = p[a];
+    }
+    if (bin->layer[i] == 0 && bin->z[i] < bz0) bz0 = bin->z[i];
+  }
+  double thick = fz1 - fz0 + dp, fall = nb && isfinite(bz0) ? fz1 - bz0 : 0.0;
+  s->h_max = c->h_max > 0 ? c->h_max : (fall > thick ? fall : thick);
+  s->c0 = c->c0 > 0 ? c->c0 : c->c0_beta * sqrt(s->gravity * s->h_max);
+  if (!(s->c0 > 0))
+    return lsph_sim_free(s), lsph_fail(e, LSPH_EUSAGE, "controls: speed of sound %g is not positive", s->c0);
+  /* lattice over boundary and fluid */
+  double llo[3], lhi[3];
+  for (int a = 0; a < 3; a++) {
+    llo[a] = nb && blo[a] < lo[a] ? blo[a] : lo[a];
+    lhi[a] = nb && bhi[a] > hi[a] ? bhi[a] : hi[a];
+  }
+  sph_lattice_init(&s->lat, dim, s->k.support, llo, lhi);
+  if (nb) {
+    double cells = 1;
+    for (int a = 0; a < 3; a++) cells *= (double)s->lat.n[a];
+    if (cells > 9e18)
+      return lsph_sim_free(s), lsph_fail(e, LSPH_EDATA, "boundary: extent too large for the cell lattice");
+    s->has_domain = 1;
+    for (int a = 0; a < 3; a++) {
+      s->dom_lo[a] = blo[a] - 2.0 * s->k.support;
+      s->dom_hi[a] = bhi[a] + 2.0 * s->k.support;
+    }
+    s->dom_lo[2] = blo[2] - s->k.support;
+    if (dim == 2) s->dom_lo[1] = -1.0, s->dom_hi[1] = 1.0;
+  }
+  /* boundary sorted by lattice cell */
+  sph_boundary_state *b = &s->b;
+  if (nb) {
+    if (sph_lattice_sort(&s->lat, nb, bin->x, bin->y, bin->z, b->key, s->perm)) {
+      lsph_sim_free(s);
+      return lsph_fail(e, LSPH_ENOMEM, "boundary: out of memory");
+    }
+    for (size_t k = 0; k < nb; k++) {
+      size_t i = s->perm[k];
+      b->x[k] = bin->x[i];
+      b->y[k] = dim == 2 ? 0.0 : bin->y[i];
+      b->z[k] = bin->z[i];
+      double nn = sqrt(bin->nx[i] * bin->nx[i] + bin->ny[i] * bin->ny[i] + bin->nz[i] * bin->nz[i]);
+      if (!(nn > 0)) nn = 1;
+      b->nx[k] = bin->nx[i] / nn;
+      b->ny[k] = bin->ny[i] / nn;
+      b->nz[k] = bin->nz[i] / nn;
+      b->vol[k] = bin->volume[i] > 0 ? bin->volume[i] : (dim == 2 ? dp * dp : dp * dp * dp);
+      b->kind[k] = bin->kind[i];
+      b->friction[k] = bin->friction[i];
+      b->layer[k] = bin->layer[i];
+      b->rho0[k] = s->mat[0].rho0;
+      b->rho[k] = s->mat[0].rho0;
+    }
+  }
+  /* fluid; the density follows the file's pressure through this run's EOS
+   * when a pressure is given */
+  sph_fluid_state *f = &s->f;
+  int has_p = 0;
+  for (size_t i = 0; i < nf; i++)
+    if (fin->p[i] != 0.0) has_p = 1;
+  for (size_t i = 0; i < nf; i++) {
+    f->x[i] = fin->x[i];
+    f->y[i] = dim == 2 ? 0.0 : fin->y[i];
+    f->z[i] = fin->z[i];
+    f->vx[i] = fin->vx[i];
+    f->vy[i] = dim == 2 ? 0.0 : fin->vy[i];
+    f->vz[i] = fin->vz[i];
+    f->mat[i] = fin->material[i];
+    double rho0 = s->mat[f->mat[i]].rho0;
+    f->m[i] = fin->m[i] > 0 ? fin->m[i] : rho0 * (dim == 2 ? dp * dp : dp * dp * dp);
+    if (has_p)
+      f->rho[i] = sph_eos_density(fin->p[i] > 0 ? fin->p[i] : 0.0, rho0, s->c0);
+    else
+      f->rho[i] = fin->rho[i] > 0 ? fin->rho[i] : rho0;
+    f->id[i] = (int64_t)i;
+  }
+  double mt = 0;
+  s->com0[0] = s->com0[1] = s->com0[2] = 0;
+  for (size_t i = 0; i < nf; i++) {
+    mt += f->m[i];
+    s->com0[0] += f->m[i] * f->x[i];
+    s->com0[1] += f->m[i] * f->y[i];
+    s->com0[2] += f->m[i] * f->z[i];
+  }
+  for (int a = 0; a < 3; a++) s->com0[a] /= mt;
+  int rc = sph_guard_finite(s, NULL, e);
+  if (!rc) rc = sph_evaluate(s, 1, e);
+  if (rc) {
+    lsph_sim_free(s);
+    return rc;
+  }
+  initial_direction(s);
+  s->evaluated = 0;
+  *out = s;
+  return LSPH_OK;
+}
+
+/* Make sure the current state is evaluated and passes the guards. */
+static int prepare(lsph_sim *s, lsph_error *e) {
+  if (s->evaluated) return LSPH_OK;
+  int rc = sph_guard_finite(s, NULL, e);
+  if (rc) return rc;
+  if (s->steps % s->c.reorder_every == 0) {
+    rc = build_cells(s, e);
+    if (rc) return rc;
+    sph_reorder(s);
+  }
+  rc = sph_evaluate(s, 1, e);
+  if (rc) return rc;
+  rc = sph_guard_state(s, e);
+  if (rc) return rc;
+  s->dt = sph_time_step(s, &s->dt_limit);
+  if (!(s->dt > 0) || !isfinite(s->dt))
+    return lsph_fail(e, LSPH_EDATA, "blow-up at step %ld, t = %.6g s: time step %g", s->steps,
+                     s->time, s->dt);
+  s->evaluated = 1;
+  return LSPH_OK;
+}
+
+int lsph_sim_step(lsph_sim *s, lsph_error *e) {
+  int rc = prepare(s, e);
+  if (rc) return rc;
+  return sph_integrate(s, s->dt, e);
+}
+
+int lsph_sim_advance_to(lsph_sim *s, double t, lsph_error *e) {
+  while (s->time < t) {
+    int rc = lsph_sim_step(s, e);
+    if (rc) return rc;
+  }
+  return LSPH_OK;
+}
+
+int lsph_sim_fluid(const lsph_sim *s, int which, lsph_fluid *out) {
+  const sph_fluid_state *f = &s->f;
+  if (lsph_fluid_alloc(out, f->n)) return LSPH_ENOMEM;
+  int old = which == 1 && s->have_good;
+  for (size_t i = 0; i < f->n; i++) {
+    size_t o = (size_t)f->id[i];
+    out->x[o] = old ? f->x0[i] : f->x[i];
+    out->y[o] = old ? f->y0[i] : f->y[i];
+    out->z[o] = old ? f->z0[i] : f->z[i];
+    out->vx[o] = old ? f->vx0[i] : f->vx[i];
+    out->vy[o] = old ? f->vy0[i] : f->vy[i];
+    out->vz[o] = old ? f->vz0[i] : f->vz[i];
+    out->rho[o] = old ? f->rho_0[i] : f->rho[i];
+    double rho0 = s->mat[f->mat[i]].rho0;
+    out->p[o] = sph_eos_pressure(out->rho[o], rho0, s->c0);
+    out->m[o] = f->m[i];
+    out->material[o] = f->mat[i];
+  }
+  return LSPH_OK;
+}
+
+int lsph_sim_stats_get(lsph_sim *s, lsph_sim_stats *st, lsph_error *e) {
+  int rc = prepare(s, e);
+  if (rc) return rc;
+  const sph_fluid_state *f = &s->f;
+  memset(st, 0, sizeof *st);
+  st->time = s->time;
+  st->dt = s->dt;
+  st->dt_limit = s->dt_limit;
+  st->steps = s->steps;
+  st->h = s->k.h;
+  st->c0 = s->c0;
+  st->h_max = s->h_max;
+  double com[3] = {0, 0, 0}, pmax = -INFINITY, v2max = 0;
+  for (size_t i = 0; i < f->n; i++) {
+    double m = f->m[i];
+    double v2 = f->vx[i] * f->vx[i] + f->vy[i] * f->vy[i] + f->vz[i] * f->vz[i];
+    st->kinetic_energy += 0.5 * m * v2;
+    if (v2 > v2max) v2max = v2;
+    st->mass += m;
+    st->momentum[0] += m * f->vx[i];
+    st->momentum[1] += m * f->vy[i];
+    st->momentum[2] += m * f->vz[i];
+    com[0] += m * f->x[i];
+    com[1] += m * f->y[i];
+    com[2] += m * f->z[i];
+    if (f->p[i] > pmax) pmax = f->p[i];
+  }
+  st->max_speed = sqrt(v2max);
+  st->max_pressure = pmax;
+  double d[3] = {s->direction[0], s->direction[1], 0.0};
+  if (!s->direction_fixed) {
+    double dx = com[0] / st->mass - s->com0[0], dy = com[1] / st->mass - s->com0[1];
+    double m = sqrt(dx * dx + dy * dy);
+    if (m > 1e-6 * s->dp) {
+      d[0] = dx / m;
+      d[1] = dy / m;
+    } else {
+      d[0] = 1.0;
+      d[1] = 0.0;
+    }
+  }
+  memcpy(st->direction, d, sizeof d);
+  double fr = -INFINITY, re = INFINITY;
+  for (size_t i = 0; i < f->n; i++) {
+    double pr = f->x[i] * d[0] + f->y[i] * d[1];
+    if (pr > fr) fr = pr;
+    if (pr < re) re = pr;
+  }
+  double fs = 0, rs = 0;
+  size_t fn = 0, rn = 0;
+  for (size_t i = 0; i < f->n; i++) {
+    double pr = f->x[i] * d[0] + f->y[i] * d[1];
+    double vp = f->vx[i] * d[0] + f->vy[i] * d[1];
+    if (pr >= fr - s->dp) fs += vp, fn++;
+    if (pr <= re + s->dp) rs += vp, rn++;
+  }
+  st->front = fr;
+  st->rear = re;
+  st->front_speed = fn ? fs / (double)fn : 0.0;
+  st->rear_speed = rn ? rs / (double)rn : 0.0;
+  memcpy(st->obstacle_force, s->obstacle_force, sizeof st->obstacle_force);
+  st->active_boundary = s->cells.nbactive;
+  return LSPH_OK;
+}
+
+double lsph_sim_probe_pressure(const lsph_sim *s, double x, double y, double z, double r) {
+  const sph_fluid_state *f = &s->f;
+  double sum = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < f->n; i++) {
+    double dx = f->x[i] - x, dy = f->y[i] - y, dz = f->z[i] - z;
+    if (dx * dx + dy * dy + dz * dz <= r * r) {
+      sum += sph_eos_pressure(f->rho[i], s->mat[f->mat[i]].rho0, s->c0);
+      n++;
+    }
+  }
+  return n ? sum / (double)n : NAN;
+}

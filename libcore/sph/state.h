@@ -1,0 +1,94 @@
+/* The solver's working state (struct of arrays) and the internal steps that
+ * act on it. Fluid arrays are kept in a working order (sorted by cell every
+ * few steps); id[] maps each working slot to the particle's original row. */
+#ifndef LSPH_SPH_STATE_H
+#define LSPH_SPH_STATE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "lsph/solver.h"
+#include "cells.h"
+#include "kernel.h"
+
+/* Symmetric tensor components. */
+enum { T_XX = 0, T_YY, T_ZZ, T_XY, T_XZ, T_YZ, T_N };
+
+typedef struct sph_material_row {
+  double rho0, mu_b, cohesion, tan_phi;
+} sph_material_row;
+
+typedef struct sph_fluid_state {
+  size_t n;
+  double *x, *y, *z, *vx, *vy, *vz, *rho, *m;
+  int32_t *mat;
+  int64_t *id;
+  /* start of the step (the last state that passed the guards) */
+  double *x0, *y0, *z0, *vx0, *vy0, *vz0, *rho_0;
+  /* derived per evaluation */
+  double *p, *ax, *ay, *az, *drho, *mu, *gdot;
+  double *tau[T_N];
+  double *grho[3];    /* renormalised density gradient (delta-SPH, Marrone) */
+  double *wall_gap;   /* signed distance to the nearest surface boundary particle */
+} sph_fluid_state;
+
+typedef struct sph_boundary_state {
+  size_t n;
+  double *x, *y, *z, *nx, *ny, *nz, *vol;
+  uint8_t *kind, *friction, *layer;
+  int64_t *key;       /* global lattice cell, sorted ascending */
+  /* extrapolated from the fluid (Adami), valid on active particles */
+  double *p, *rho, *rho0, *vx, *vy, *vz, *sumw;
+  double *tau[T_N];
+} sph_boundary_state;
+
+struct lsph_sim {
+  int dim;
+  double dp;
+  lsph_solver_controls c;
+  sph_kernel k;
+  double c0, h_max, gravity;
+  size_t nmat;
+  sph_material_row *mat;
+  sph_fluid_state f;
+  sph_boundary_state b;
+  sph_cells cells;
+  sph_lattice lat;          /* global lattice the boundary is sorted on */
+  double dom_lo[3], dom_hi[3]; /* the domain; leaving it is a blow-up */
+  int has_domain;
+  double time, dt;
+  int dt_limit;
+  long steps;
+  int evaluated;            /* rates of the current state are up to date */
+  int have_good;            /* x0.. hold a state that passed the guards */
+  double good_time;
+  double direction[3];      /* travel direction (docs/solver.md) */
+  int direction_fixed;
+  double com0[3];
+  double obstacle_force[3];
+  size_t *perm;             /* scratch for reordering */
+  double *scratch;
+  /* maxima of the last evaluation for the time step */
+  double max_c, max_v, max_nu, max_a;
+};
+
+/* sim.c */
+int sph_evaluate(lsph_sim *s, int record, lsph_error *e);
+/* forces.c: per-fluid passes */
+void sph_fluid_pressure(lsph_sim *s);
+void sph_fluid_gradients(lsph_sim *s);
+void sph_fluid_rates(lsph_sim *s);
+/* walls.c: per-boundary passes */
+void sph_wall_extrapolate(lsph_sim *s);
+void sph_wall_stress(lsph_sim *s);
+void sph_wall_obstacle_force(lsph_sim *s, double out[3]);
+/* timestep.c */
+double sph_time_step(lsph_sim *s, int *limit);
+/* integrate.c */
+int sph_integrate(lsph_sim *s, double dt, lsph_error *e);
+void sph_reorder(lsph_sim *s);
+/* guards.c */
+int sph_guard_finite(lsph_sim *s, const char *stage, lsph_error *e);
+int sph_guard_state(lsph_sim *s, lsph_error *e);
+
+#endif

@@ -1,0 +1,13 @@
+# A 2D run's deposit along the profile. Run by lsph-post --plots, which sets:
+#   profile  table: s, terrain z, deposit top z (NaN where none), thickness
+#   out      the PNG to write
+#   title_text
+set terminal pngcairo size 1000,500 enhanced font ',10'
+set output out
+set title title_text
+set xlabel 'distance along the profile (m)'
+set ylabel 'elevation (m)'
+set key top right box opaque
+set grid
+plot profile using 1:3:2 with filledcurves lc rgb '#d95f0e' fs solid 0.7 title 'deposit', \
+     profile using 1:2 with lines lw 1.5 lc rgb '#404040' title 'terrain'

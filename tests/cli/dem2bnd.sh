@@ -1,0 +1,119 @@
+#!/bin/bash
+# lsph-dem2bnd from the command line: help, version, options, a plane DEM to a
+# file and down a pipe (byte-identical), a nodata hole reported, a profile,
+# and every bad input with one message line, its exit status and no output.
+set -u
+B="$LSPH_BUILD/tools/lsph-dem2bnd"
+T=$(mktemp -d /tmp/lsph-cli-dem2bnd-XXXXXX)
+trap 'rm -rf "$T"' EXIT
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
+fails=0
+pass() { echo "ok: $1"; }
+fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
+
+# ESRI ASCII grid of z = 200 + 0.3 x + 0.2 y (x, y from the lower left) with
+# an optional hole (cells with col in [5,8) and row in [5,8)) or all nodata
+write_asc() { # file mode
+  awk -v mode="$2" 'BEGIN {
+    nx = 40; ny = 30; c = 10;
+    print "ncols " nx; print "nrows " ny; print "xllcorner 500000";
+    print "yllcorner 4000000"; print "cellsize " c; print "NODATA_value -9999";
+    for (r = 0; r < ny; r++) {
+      line = "";
+      for (k = 0; k < nx; k++) {
+        x = (k + 0.5) * c; y = (ny - r - 0.5) * c; z = 200 + 0.3 * x + 0.2 * y;
+        if (mode == "hole" && k >= 5 && k < 8 && r >= 5 && r < 8) z = -9999;
+        if (mode == "nodata") z = -9999;
+        line = line (k ? " " : "") z;
+      }
+      print line;
+    }
+  }' > "$1"
+}
+write_asc "$T/plane.asc" plane
+write_asc "$T/hole.asc" hole
+write_asc "$T/nodata.asc" nodata
+gdal_translate -q -a_srs EPSG:32633 "$T/plane.asc" "$T/plane.tif"
+gdal_translate -q -a_srs EPSG:32633 "$T/nodata.asc" "$T/nodata.tif"
+
+# --help, --version, unknown option
+out=$("$B" --help 2>"$T/err"); rc=$?
+[ $rc -eq 0 ] && grep -q "^Usage: lsph-dem2bnd DEM" <<<"$out" && grep -q -- "--profile" <<<"$out" \
+  && grep -q "Example" <<<"$out" && [ ! -s "$T/err" ] && pass "--help" || fail "--help (rc $rc)"
+out=$("$B" --version); rc=$?
+[ $rc -eq 0 ] && grep -q GDAL <<<"$out" && grep -q HDF5 <<<"$out" && grep -q Embree <<<"$out" \
+  && grep -q CGAL <<<"$out" && pass "--version" || fail "--version: $out"
+"$B" --bogus "$T/plane.tif" -s 5 -o "$T/x.h5" 2>"$T/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "^dem2bnd: unknown option '--bogus'" "$T/err" && [ ! -e "$T/x.h5" ] \
+  && pass "unknown option" || fail "unknown option (rc $rc): $(cat "$T/err")"
+
+# a plane to a file and to a pipe: identical bytes
+"$B" "$T/plane.tif" -s 5 -o "$T/plane.h5" 2>"$T/err"; rc=$?
+[ $rc -eq 0 ] && [ -s "$T/plane.h5" ] && pass "plane to a file" || fail "plane (rc $rc): $(cat "$T/err")"
+"$B" "$T/plane.tif" -s 5 -q > "$T/pipe.h5"; rc=$?
+[ $rc -eq 0 ] && cmp -s "$T/plane.h5" "$T/pipe.h5" && pass "pipe is byte-identical" \
+  || fail "pipe differs (rc $rc)"
+"$B" "$T/plane.tif" -s 5 -q - < /dev/null > /dev/null 2>"$T/err"; rc=$?
+[ $rc -eq 2 ] && pass "two inputs refused" || fail "two inputs (rc $rc)"
+dims=$(h5dump -H -d /boundary/position "$T/plane.h5" | grep -o 'DATASPACE  SIMPLE { ( [0-9]*, 3 )')
+dim=$(h5dump -a /dim "$T/plane.h5" | grep -o '(0): [0-9]*' | awk '{print $2}')
+n=$(grep -o '( [0-9]*' <<<"$dims" | tr -dc 0-9)
+# area 390 x 290 m in plan (hull of cell centres) x sqrt(1.13) / 25, 3 layers
+want=$(awk 'BEGIN { printf "%d", 390 * 290 * sqrt(1.13) / 25 * 3 }')
+[ "$dim" = 3 ] && [ -n "$n" ] && awk -v n="$n" -v w="$want" 'BEGIN { exit !(n > 0.97 * w && n < 1.03 * w) }' \
+  && pass "dim 3, $n particles (area says $want)" || fail "dim '$dim', particles '$n' vs $want"
+h5dump -a /terrain/cell_size "$T/plane.h5" | grep -q '(0): 10' && pass "cell_size" || fail "cell_size"
+h5dump -a /history "$T/plane.h5" | grep -q 'dem2bnd' && pass "history" || fail "history"
+"$B" "$T/plane.tif" -s 5 --free-slip --layers 2 -o "$T/slip.h5" -q; rc=$?
+fr=$(h5dump -d /boundary/friction "$T/slip.h5" | grep -c ' 1[,]\? *$\| 1,')
+[ $rc -eq 0 ] && [ "$fr" = 0 ] && pass "--free-slip" || fail "--free-slip (rc $rc, $fr friction lines)"
+
+# an ESRI ASCII grid without CRS: refused, then accepted with --s_srs
+"$B" "$T/hole.asc" -s 5 -o "$T/hole.h5" 2>"$T/err"; rc=$?
+[ $rc -eq 1 ] && [ "$(wc -l < "$T/err")" = 1 ] && grep -q "^dem2bnd: .*hole.asc: .*no CRS" "$T/err" \
+  && [ ! -e "$T/hole.h5" ] && pass "no CRS refused" || fail "no CRS (rc $rc): $(cat "$T/err")"
+"$B" "$T/hole.asc" --s_srs EPSG:32633 -s 5 -o "$T/hole.h5" 2>"$T/err"; rc=$?
+[ $rc -eq 0 ] && grep -q "9 cells without data" "$T/err" && pass "nodata hole reported" \
+  || fail "hole (rc $rc): $(cat "$T/err")"
+h5dump -a /terrain/nodata_cells "$T/hole.h5" | grep -q '(0): 9$' && pass "nodata_cells 9" || fail "nodata_cells"
+
+# a window and a profile
+"$B" "$T/plane.tif" -s 5 --window 500100,4000100,500200,4000200 -o "$T/win.h5" -q; rc=$?
+nw=$(h5dump -H -d /boundary/layer "$T/win.h5" | grep -o '( [0-9]* )' | head -1 | tr -dc 0-9)
+[ $rc -eq 0 ] && [ -n "$nw" ] && [ "$nw" -lt "$n" ] && pass "window ($nw particles)" || fail "window (rc $rc)"
+"$B" "$T/plane.tif" -s 4 --profile 500020,4000020,500380,4000280 -o "$T/prof.h5" -q; rc=$?
+d2=$(h5dump -a /dim "$T/prof.h5" | grep -o '(0): [0-9]*' | awk '{print $2}')
+[ $rc -eq 0 ] && [ "$d2" = 2 ] && h5dump -H "$T/prof.h5" | grep -q '"s"' && pass "profile dim 2" \
+  || fail "profile (rc $rc, dim '$d2')"
+
+# bad input: one line, exit 1, no output
+bad() { # name expected-rc pattern args...
+  local name=$1 want=$2 pat=$3; shift 3
+  rm -f "$T/bad.h5"
+  "$B" "$@" -o "$T/bad.h5" 2>"$T/err"; local rc=$?
+  local lines; lines=$(grep -vc "^Try 'lsph-dem2bnd --help'" "$T/err")
+  if [ $rc -eq "$want" ] && [ "$lines" = 1 ] && grep -q "^dem2bnd: .*$pat" "$T/err" \
+     && [ ! -e "$T/bad.h5" ] && [ -z "$(ls "$T" | grep '^bad\.h5.')" ]; then
+    pass "$name: $(head -1 "$T/err")"
+  else
+    fail "$name (rc $rc, want $want): $(cat "$T/err")"
+  fi
+}
+echo "not a raster" > "$T/notes.txt"
+gdal_translate -q -a_srs EPSG:32633 -outsize 400 300 "$T/plane.asc" "$T/big.tif"
+head -c 200000 "$T/big.tif" > "$T/cut.tif"
+bad "missing file" 1 "missing.tif: No such file" "$T/missing.tif" -s 5
+bad "not a raster" 1 "notes.txt: not a raster" "$T/notes.txt" -s 5
+bad "truncated GeoTIFF" 1 "cut.tif: " "$T/cut.tif" -s 5
+bad "all nodata" 1 "nodata.tif: every cell is nodata" "$T/nodata.tif" -s 5
+bad "window outside" 1 "plane.tif: the window .* outside the DEM" "$T/plane.tif" -s 5 --window 0,0,10,10
+bad "spacing 0" 2 "--spacing: must be a positive" "$T/plane.tif" -s 0
+bad "spacing negative" 2 "--spacing: must be a positive" "$T/plane.tif" -s -3
+bad "spacing missing" 2 "--spacing is required" "$T/plane.tif"
+bad "spacing too small" 1 "needs about .* particles" "$T/plane.tif" -s 0.0005
+bad "memory cap" 1 "needs about .* particles" "$T/plane.tif" -s 5 --max-memory 0.000001
+bad "bad CRS" 2 "not a CRS" "$T/plane.tif" -s 5 --t_srs EPSG:4326xx
+bad "clip missing" 1 "nothere.geojson" "$T/plane.tif" -s 5 --clip "$T/nothere.geojson"
+
+echo "$fails failed"
+[ $fails -eq 0 ]
