@@ -17,6 +17,9 @@ unit_tests = {
   'report_alpha': 'unit/test_report_alpha.c',
   'kernel': 'unit/test_kernel.c',
   'cells': 'unit/test_cells.c',
+  'solver_conservation': 'unit/test_solver_conservation.c',
+  'solver_hydrostatic': 'unit/test_solver_hydrostatic.c',
+  'solver_dambreak': 'unit/test_solver_dambreak.c',
   'seed_volume': 'unit/test_seed_volume.c',
   'seed_mesh': 'unit/test_seed_mesh.c',
   'seed_material': 'unit/test_seed_material.c',
@@ -32,6 +35,7 @@ endforeach
 
 # CLI tests: name: script (bash). Run after the programs are built.
 cli_tests = {
+  'cli_dem2bnd': 'cli/dem2bnd.sh',
   'seed': 'cli/seed.sh',
   'post': 'cli/post.sh',
 }

@@ -33,12 +33,12 @@ static void help(void) {
       "                     fills a support of 2h = 2.4 dp); layer k sits k*dp\n"
       "                     below the surface along the normal\n"
       "      --window XMIN,YMIN,XMAX,YMAX\n"
-      "                     keep only this rectangle, in the DEM's own CRS\n"
-      "                     (degrees for a lon/lat DEM)\n"
+      "                     keep only this rectangle, in the output CRS (the\n"
+      "                     DEM's own if projected, else --t_srs or the UTM zone)\n"
       "      --clip POLYGON keep only the inside of the polygons of any OGR\n"
       "                     vector file (reprojected to the terrain's CRS)\n"
       "      --profile X1,Y1,X2,Y2[,...]\n"
-      "                     a 2D boundary along this polyline (DEM's own CRS):\n"
+      "                     a 2D boundary along this polyline (output CRS):\n"
       "                     dim 2, x = distance along the line, z = elevation\n"
       "      --s_srs CRS    the DEM's CRS when the file has none (EPSG:n, WKT,\n"
       "                     PROJ); a DEM without a CRS is refused otherwise\n"
@@ -86,6 +86,11 @@ int main(int argc, char **argv) {
   static double profile[2 * MAX_PROFILE_VERTICES];
   const char *out = NULL;
   int have_spacing = 0, quiet = 0, c;
+  /* getopt_long permutes argv: keep the command line as typed for the
+     file's history */
+  char **typed = malloc(((size_t)argc + 1) * sizeof *typed);
+  if (!typed) return tool_report(LSPH_ENOMEM, NULL);
+  memcpy(typed, argv, ((size_t)argc + 1) * sizeof *typed);
   opterr = 0;
   while ((c = getopt_long(argc, argv, ":s:o:qhV", longopts, NULL)) != -1) {
     switch (c) {
@@ -146,11 +151,12 @@ int main(int argc, char **argv) {
   o.output = tool_output(out);
   tool_refuse_same_file(o.dem, o.output);
   o.argc = argc;
-  o.argv = argv;
+  o.argv = typed;
   lsph_log lg = tool_log(quiet);
   lsph_error e;
   lsph_error_clear(&e);
   int st = lsph_dem2bnd(&o, &lg, &e);
   tool_progress_done();
+  free(typed);
   return tool_report(st, &e);
 }

@@ -10,6 +10,8 @@ lsph_tools = {
   'seed': files('seed.c'),
   'dem2bnd': files('dem2bnd.c'),
   'post': files('post.c'),
+  'run': files('run.c'),
+  'case': files('case.c'),
 }
 
 lsph_tool_exes = {}

@@ -408,6 +408,71 @@ int lsph_grid_crop(const lsph_grid *g, const double rect[4], lsph_grid *out,
   return LSPH_OK;
 }
 
+/* Clip a one-ring polygon to a rectangle (Sutherland-Hodgman, exact for
+ * the convex window); fails when nothing is left. */
+static int clip_to_rect(lsph_polygon *p, const double r[4]) {
+  size_t n = p->ring_start[1];
+  size_t cap = 2 * n + 8;
+  double *x = malloc(cap * sizeof *x), *y = malloc(cap * sizeof *y);
+  double *tx = malloc(cap * sizeof *tx), *ty = malloc(cap * sizeof *ty);
+  if (!x || !y || !tx || !ty) {
+    free(x), free(y), free(tx), free(ty);
+    return -1;
+  }
+  memcpy(x, p->x, n * sizeof *x);
+  memcpy(y, p->y, n * sizeof *y);
+  for (int side = 0; side < 4 && n > 0; side++) {
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+      size_t j = (i + 1) % n;
+      double vi, vj; /* signed distance inside the edge */
+      switch (side) {
+        case 0: vi = x[i] - r[0]; vj = x[j] - r[0]; break;
+        case 1: vi = r[2] - x[i]; vj = r[2] - x[j]; break;
+        case 2: vi = y[i] - r[1]; vj = y[j] - r[1]; break;
+        default: vi = r[3] - y[i]; vj = r[3] - y[j]; break;
+      }
+      if (vi >= 0) {
+        tx[m] = x[i];
+        ty[m++] = y[i];
+      }
+      if ((vi >= 0) != (vj >= 0)) {
+        double t = vi / (vi - vj);
+        tx[m] = x[i] + t * (x[j] - x[i]);
+        ty[m++] = y[i] + t * (y[j] - y[i]);
+      }
+    }
+    n = m;
+    memcpy(x, tx, n * sizeof *x);
+    memcpy(y, ty, n * sizeof *y);
+  }
+  free(tx);
+  free(ty);
+  double area = 0.0;
+  for (size_t i = 0, j = n ? n - 1 : 0; i < n; j = i++)
+    area += (x[j] - x[i]) * (y[j] + y[i]);
+  if (n < 3 || !(fabs(area) > 0.0)) {
+    free(x);
+    free(y);
+    return -1;
+  }
+  free(p->x);
+  free(p->y);
+  p->x = x;
+  p->y = y;
+  p->ring_start[1] = n;
+  return 0;
+}
+
+static int window_outside(const char *path, const lsph_dem_request *rq,
+                          const double ext[4], lsph_error *e) {
+  const double *w = rq->window;
+  return lsph_fail(e, LSPH_EDATA,
+                   "%s: the window %.10g,%.10g,%.10g,%.10g lies outside the "
+                   "DEM, which covers %.10g,%.10g,%.10g,%.10g", path, w[0], w[1],
+                   w[2], w[3], ext[0], ext[1], ext[2], ext[3]);
+}
+
 int lsph_dem_read(const char *path, const lsph_dem_request *rq, lsph_dem *out,
                   const lsph_log *lg, lsph_error *e) {
   static const lsph_dem_request none;
@@ -457,28 +522,18 @@ int lsph_dem_read(const char *path, const lsph_dem_request *rq, lsph_dem *out,
     goto done;
   }
 
-  /* raster extent and the requested window, in the raster's CRS */
+  /* raster extent in its own CRS */
   double ext[4] = {gt[0], gt[5] < 0 ? gt[3] + rny * gt[5] : gt[3],
                    gt[0] + rnx * gt[1], gt[5] < 0 ? gt[3] : gt[3] + rny * gt[5]};
-  double win[4] = {ext[0], ext[1], ext[2], ext[3]};
-  if (rq->has_window) {
+  double ady = fabs(gt[5]);
+  /* the hull of cell centres, where bilinear interpolation is defined */
+  double hull[4] = {ext[0] + 0.5 * gt[1], ext[1] + 0.5 * ady, ext[2] - 0.5 * gt[1],
+                    ext[3] - 0.5 * ady};
+  if (rq->has_window && !(rq->window[2] > rq->window[0] && rq->window[3] > rq->window[1])) {
     const double *w = rq->window;
-    if (!(w[2] > w[0] && w[3] > w[1])) {
-      rc = lsph_fail(e, LSPH_EUSAGE, "window: %g,%g,%g,%g is empty (want "
-                     "xmin,ymin,xmax,ymax)", w[0], w[1], w[2], w[3]);
-      goto done;
-    }
-    win[0] = fmax(w[0], ext[0]);
-    win[1] = fmax(w[1], ext[1]);
-    win[2] = fmin(w[2], ext[2]);
-    win[3] = fmin(w[3], ext[3]);
-    if (!(win[2] > win[0] && win[3] > win[1])) {
-      rc = lsph_fail(e, LSPH_EDATA,
-                     "%s: the window %g,%g,%g,%g lies outside the DEM, which "
-                     "covers %g,%g,%g,%g", path, w[0], w[1], w[2], w[3],
-                     ext[0], ext[1], ext[2], ext[3]);
-      goto done;
-    }
+    rc = lsph_fail(e, LSPH_EUSAGE, "window: %g,%g,%g,%g is empty (want "
+                   "xmin,ymin,xmax,ymax)", w[0], w[1], w[2], w[3]);
+    goto done;
   }
 
   /* target CRS */
@@ -495,8 +550,8 @@ int lsph_dem_read(const char *path, const lsph_dem_request *rq, lsph_dem *out,
       goto done;
     }
   } else if (OSRIsGeographic(ssrs)) {
-    /* UTM zone of the area's centre, through lon/lat */
-    double cx = 0.5 * (win[0] + win[2]), cy = 0.5 * (win[1] + win[3]);
+    /* UTM zone of the DEM's centre, through lon/lat */
+    double cx = 0.5 * (ext[0] + ext[2]), cy = 0.5 * (ext[1] + ext[3]);
     OGRSpatialReferenceH ll = OSRNewSpatialReference(NULL);
     OSRImportFromEPSG(ll, 4326);
     OSRSetAxisMappingStrategy(ll, OAMS_TRADITIONAL_GIS_ORDER);
@@ -516,9 +571,83 @@ int lsph_dem_read(const char *path, const lsph_dem_request *rq, lsph_dem *out,
   int reproject = tsrs && !OSRIsSame(ssrs, tsrs);
   out->reprojected = reproject;
 
+  /* the footprint (in the output CRS) and the window of the raster to read
+     (in its own CRS) */
+  double win[4] = {ext[0], ext[1], ext[2], ext[3]};
+  if (!reproject) {
+    double fp[4] = {hull[0], hull[1], hull[2], hull[3]};
+    if (rq->has_window) {
+      const double *w = rq->window;
+      for (int i = 0; i < 2; i++) {
+        win[i] = fmax(w[i], ext[i]);
+        win[i + 2] = fmin(w[i + 2], ext[i + 2]);
+        fp[i] = fmax(w[i], hull[i]);
+        fp[i + 2] = fmin(w[i + 2], hull[i + 2]);
+      }
+    }
+    if (!(fp[2] > fp[0] && fp[3] > fp[1])) {
+      rc = window_outside(path, rq, ext, e);
+      goto done;
+    }
+    if (rect_polygon(fp, 1, NULL, &out->footprint)) {
+      rc = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", path);
+      goto done;
+    }
+  } else {
+    ct = OCTNewCoordinateTransformation(ssrs, tsrs);
+    OGRCoordinateTransformationH back = OCTNewCoordinateTransformation(tsrs, ssrs);
+    int ok = ct && back && !rect_polygon(hull, FOOTPRINT_EDGE_POINTS, ct, &out->footprint);
+    if (ok && rq->has_window) {
+      double fb[4];
+      lsph_polygons_bounds(&out->footprint, fb);
+      if (clip_to_rect(&out->footprint.p[0], rq->window)) {
+        if (back) OCTDestroyCoordinateTransformation(back);
+        rc = window_outside(path, rq, fb, e);
+        goto done;
+      }
+    }
+    if (ok) {
+      /* the footprint taken back to the raster's CRS bounds what to read */
+      const lsph_polygon *q = &out->footprint.p[0];
+      size_t n = q->ring_start[1];
+      double *bx = malloc(n * sizeof *bx), *by = malloc(n * sizeof *by);
+      int *good = malloc(n * sizeof *good);
+      ok = bx && by && good;
+      if (ok) {
+        memcpy(bx, q->x, n * sizeof *bx);
+        memcpy(by, q->y, n * sizeof *by);
+        ok = OCTTransformEx(back, (int)n, bx, by, NULL, good);
+        double wb[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+        for (size_t i = 0; ok && i < n; i++) {
+          if (!good[i]) continue;
+          wb[0] = fmin(wb[0], bx[i]);
+          wb[1] = fmin(wb[1], by[i]);
+          wb[2] = fmax(wb[2], bx[i]);
+          wb[3] = fmax(wb[3], by[i]);
+        }
+        for (int i = 0; i < 2; i++) {
+          win[i] = fmax(wb[i], ext[i]);
+          win[i + 2] = fmin(wb[i + 2], ext[i + 2]);
+        }
+      }
+      free(bx);
+      free(by);
+      free(good);
+    }
+    if (back) OCTDestroyCoordinateTransformation(back);
+    if (!ok) {
+      rc = lsph_fail(e, LSPH_EDATA, "%s: cannot transform to the target CRS (%s)",
+                     path, gdal_message());
+      goto done;
+    }
+    if (!(win[2] > win[0] && win[3] > win[1])) {
+      rc = window_outside(path, rq, ext, e);
+      goto done;
+    }
+  }
+
   /* the source block: the window's cells, plus a margin when warping */
   int margin = reproject ? 2 : 0;
-  double ady = fabs(gt[5]);
   double top = gt[5] < 0 ? gt[3] : gt[3] + rny * gt[5];
   int c0 = (int)floor((win[0] - gt[0]) / gt[1]) - margin;
   int c1 = (int)ceil((win[2] - gt[0]) / gt[1]) + margin;
@@ -550,41 +679,20 @@ int lsph_dem_read(const char *path, const lsph_dem_request *rq, lsph_dem *out,
     goto done;
   }
 
-  /* the footprint in the raster's CRS: the window clamped to the hull of
-     cell centres (where bilinear interpolation is defined) */
-  double fp[4] = {fmax(win[0], ext[0] + 0.5 * gt[1]), fmax(win[1], ext[1] + 0.5 * ady),
-                  fmin(win[2], ext[2] - 0.5 * gt[1]), fmin(win[3], ext[3] - 0.5 * ady)};
-  if (!(fp[2] > fp[0] && fp[3] > fp[1])) {
-    rc = lsph_fail(e, LSPH_EDATA, "%s: the window lies within half a cell of "
-                   "the DEM's edge", path);
-    goto done;
-  }
-
   if (!reproject) {
     out->grid = src;
     memset(&src, 0, sizeof src);
     free(out->grid.crs_wkt);
     out->grid.crs_wkt = dup_str(out->source_wkt);
-    if (!out->grid.crs_wkt || rect_polygon(fp, 1, NULL, &out->footprint)) {
+    if (!out->grid.crs_wkt) {
       rc = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", path);
       goto done;
     }
     goto done;
   }
 
-  /* reprojection: footprint, cell size and extent in the target CRS */
-  ct = OCTNewCoordinateTransformation(ssrs, tsrs);
-  if (!ct) {
-    rc = lsph_fail(e, LSPH_EDATA, "%s: cannot transform to the target CRS (%s)",
-                   path, gdal_message());
-    goto done;
-  }
-  if (rect_polygon(fp, FOOTPRINT_EDGE_POINTS, ct, &out->footprint)) {
-    rc = lsph_fail(e, LSPH_EDATA, "%s: the window cannot be transformed to the "
-                   "target CRS", path);
-    goto done;
-  }
-  double cx = 0.5 * (fp[0] + fp[2]), cy = 0.5 * (fp[1] + fp[3]);
+  /* reprojection: cell size and extent in the target CRS */
+  double cx = 0.5 * (win[0] + win[2]), cy = 0.5 * (win[1] + win[3]);
   double px[3] = {cx, cx + gt[1], cx}, py[3] = {cy, cy, cy + ady};
   if (!OCTTransform(ct, 3, px, py, NULL)) {
     rc = lsph_fail(e, LSPH_EDATA, "%s: cannot transform to the target CRS", path);

@@ -10,6 +10,8 @@
 #include <ogr_srs_api.h>
 #include <stdlib.h>
 #include <string.h>
+#include <errno.h>
+#include <sys/stat.h>
 
 static pthread_once_t gdal_once = PTHREAD_ONCE_INIT;
 static void gdal_register(void) { GDALAllRegister(); }
@@ -143,6 +145,11 @@ int lsph_polygons_read_ex(const char *path, const char *target_wkt,
       rc = lsph_fail(e, LSPH_EDATA, "%s: the target CRS is not valid WKT", path);
       goto done;
     }
+  }
+  struct stat st;
+  if (stat(path, &st) != 0) {
+    rc = lsph_fail(e, LSPH_EIO, "%s: %s", path, strerror(errno));
+    goto done;
   }
   ds = GDALOpenEx(path, GDAL_OF_VECTOR | GDAL_OF_READONLY, NULL, NULL, NULL);
   if (!ds) {

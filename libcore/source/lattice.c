@@ -1,5 +1,6 @@
 /* The seeding lattice: particles accumulated column by column, each keyed
  * by its lattice index so that overlapping sources are caught. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,6 +27,7 @@ int seed_particles_add(seed_particles *p, long i, long j, long k, double x, doub
   if (i <= -KEY_OFFSET || i >= KEY_OFFSET || j <= -KEY_OFFSET || j >= KEY_OFFSET ||
       k < 0 || k >= (1L << KEY_BITS))
     return LSPH_EDATA;
+  if (p->limit && p->n >= p->limit) return LSPH_ENOMEM;
   if (p->n == p->cap) {
     size_t cap = p->cap ? 2 * p->cap : 4096;
     if (grow((void **)&p->x, cap, sizeof *p->x) || grow((void **)&p->y, cap, sizeof *p->y) ||
@@ -71,5 +73,23 @@ int seed_fill_column(seed_particles *p, const seed_terrain *t, long i, long j,
                                 ((double)(layers - k) - 0.5) * dp, material, source);
     if (st) return st;
   }
+  return LSPH_OK;
+}
+
+int seed_particles_error(const seed_particles *p, const char *what, double dp, int st,
+                         lsph_error *e) {
+  if (st == LSPH_EDATA)
+    return lsph_fail(e, st, "%s: the source lies too far from the file's origin for the "
+                     "lattice (more than %ld spacings)", what, KEY_OFFSET);
+  return lsph_fail(e, st, "%s: more than %zu particles at spacing %g m do not fit in "
+                   "memory; use a coarser spacing", what, p->limit ? p->limit : p->n, dp);
+}
+
+int seed_plan_fits(const seed_particles *p, long ni, long nj, const char *what, double dp,
+                   lsph_error *e) {
+  double n = (double)ni * (double)nj;
+  if (p->limit && n > 4.0 * (double)p->limit)
+    return lsph_fail(e, LSPH_ENOMEM, "%s: %.3g plan lattice points at spacing %g m do not "
+                     "fit in memory; use a coarser spacing", what, n, dp);
   return LSPH_OK;
 }

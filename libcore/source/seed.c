@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "lsph/hydrostatic.h"
 #include "lsph/material.h"
@@ -60,6 +61,17 @@ int seed_named_material(const seed_context *c, const lsph_source *s, const char 
   return lsph_fail(e, LSPH_EDATA,
                    "%s: %s '%s' names no material given (--material presets are "
                    "matched by their name)", s->path, s->material_field, name);
+}
+
+/* Particles that fit in half the physical memory, counting what seeding
+ * holds per particle (the lattice record and the fluid set). */
+static size_t particle_limit(void) {
+  long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || size <= 0) return 0;
+  double bytes = 0.5 * (double)pages * (double)size;
+  size_t per = 4 * sizeof(double) + 2 * sizeof(int32_t) + 2 * sizeof(int64_t) +
+               lsph_fluid_bytes_per_particle();
+  return (size_t)(bytes / (double)per);
 }
 
 static int cmp_key(const void *a, const void *b) {
@@ -151,6 +163,8 @@ static int write_source(lsph_file *f, const lsph_seed_options *o, const lsph_see
                                    e)) ||
       (st = lsph_file_set_attr_i64(f, "/source", "particles", (int64_t)r->particles, e)) ||
       (st = lsph_file_set_attr_f64(f, "/source", "h_max", 1, &r->h_max, e)) ||
+      (st = lsph_file_set_attr_f64(f, "/source", "thickness_max", 1, &r->thickness_max,
+                                   e)) ||
       (st = lsph_file_set_attr_f64(f, "/source", "c0", 1, &r->c0, e)) ||
       (st = lsph_file_set_attr_f64(f, "/source", "gravity", 1, &g, e)) ||
       (st = lsph_file_set_attr_f64(f, "/source", "tait_gamma", 1, &gamma, e)) ||
@@ -169,7 +183,7 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
                      "--failure-surface, --pre-failure, --mesh or --release-range");
   if (!(o->tolerance > 0))
     return lsph_fail(e, LSPH_EUSAGE, "volume tolerance %g must be positive", o->tolerance);
-  int st = lsph_file_require(f, "/boundary", "boundary", e);
+  int st = lsph_file_require(f, "/boundary", "a boundary file", e);
   if (st) return st;
   if (lsph_file_has(f, "/run"))
     return lsph_fail(e, LSPH_EDATA, "%s: already holds a run (/run); seed the boundary "
@@ -190,6 +204,7 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
   lsph_materials table = {0, NULL};
   seed_particles p;
   memset(&p, 0, sizeof p);
+  p.limit = particle_limit();
   double described_total = 0;
   for (size_t k = 0; k < o->nsources && st == LSPH_OK; k++) {
     const lsph_source *s = &o->sources[k];
@@ -200,6 +215,12 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
       st = lsph_fail(e, LSPH_EINTR, "interrupted");
       break;
     }
+    if (o->normal_thickness && (s->kind == LSPH_SOURCE_FAILURE_SURFACE ||
+                                s->kind == LSPH_SOURCE_PRE_FAILURE ||
+                                s->kind == LSPH_SOURCE_MESH))
+      lsph_logf(lg, LSPH_LOG_WARN, "%s: --normal-thickness does not apply to a %s "
+                "(its geometry is given)", lb, s->kind == LSPH_SOURCE_MESH ? "mesh"
+                                                                           : "DEM pair");
     size_t before = p.n;
     double described = 0;
     if ((st = run_source(&c, s, &p, &described, e))) break;
@@ -218,8 +239,8 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
       st = lsph_fail(e, LSPH_EDATA,
                      "%s: seeded volume %.6g %s differs from the described %.6g %s by "
                      "%+.1f%% (tolerance %g%%): the source is too small or too thin for "
-                     "the spacing %g m", lb, seeded, unit, described, unit, 100 * diff,
-                     100 * o->tolerance, dp);
+                     "the spacing %g m (a column holds round(thickness/dp) particles)", lb,
+                     seeded, unit, described, unit, 100 * diff, 100 * o->tolerance, dp);
     described_total += described;
   }
   if (st == LSPH_OK) st = check_overlap(&p, o, e);
@@ -227,15 +248,32 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
   lsph_fluid fl;
   memset(&fl, 0, sizeof fl);
   if (st == LSPH_OK) {
-    double h_max = 0;
-    for (size_t i = 0; i < p.n; i++)
-      if (p.depth[i] + 0.5 * dp > h_max) h_max = p.depth[i] + 0.5 * dp;
+    /* h_max as run takes it: the larger of the mass's height (vertical
+     * extent + dp) and its fall height to the lowest terrain surface
+     * particle, so that c0 = 10 sqrt(g h_max) bounds the speeds it reaches */
+    double col = 0, fz0 = INFINITY, fz1 = -INFINITY;
+    for (size_t i = 0; i < p.n; i++) {
+      if (p.depth[i] + 0.5 * dp > col) col = p.depth[i] + 0.5 * dp;
+      if (p.z[i] < fz0) fz0 = p.z[i];
+      if (p.z[i] > fz1) fz1 = p.z[i];
+    }
+    double bz0 = INFINITY;
+    lsph_boundary b;
+    if ((st = lsph_file_read_boundary(f, &b, e)) == LSPH_OK) {
+      for (size_t i = 0; i < b.n; i++)
+        if (b.layer[i] == 0 && b.z[i] < bz0) bz0 = b.z[i];
+      lsph_boundary_free(&b);
+    }
+    double height = fz1 - fz0 + dp, fall = isfinite(bz0) ? fz1 - bz0 : 0;
     r->particles = p.n;
     r->seeded_volume = (double)p.n * cell;
     r->described_volume = described_total;
-    r->h_max = h_max;
-    r->c0 = lsph_sound_speed(h_max);
+    r->thickness_max = col;
+    r->h_max = fall > height ? fall : height;
+    r->c0 = lsph_sound_speed(r->h_max);
     r->materials = table.n;
+  }
+  if (st == LSPH_OK) {
     if (make_fluid(&p, &table, t.dim, dp, r->c0, &fl))
       st = lsph_fail(e, LSPH_ENOMEM, "out of memory for %zu particles", p.n);
   }
@@ -250,9 +288,9 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
   if (st == LSPH_OK) {
     lsph_progress(lg, 1.0, "done");
     lsph_logf(lg, LSPH_LOG_INFO,
-              "%zu particles, seeded volume %.6g %s, described %.6g %s, h_max %.4g m, "
-              "c0 %.4g m/s", r->particles, r->seeded_volume, unit, r->described_volume,
-              unit, r->h_max, r->c0);
+              "%zu particles, seeded volume %.6g %s, described %.6g %s, thickest "
+              "column %.4g m, h_max %.4g m, c0 %.4g m/s", r->particles, r->seeded_volume,
+              unit, r->described_volume, unit, r->thickness_max, r->h_max, r->c0);
   }
   lsph_fluid_free(&fl);
   seed_particles_free(&p);

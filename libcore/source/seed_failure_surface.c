@@ -17,11 +17,26 @@ int seed_failure_surface(const seed_context *c, const lsph_source *s, seed_parti
   const seed_terrain *t = c->terrain;
   const int below = s->kind == LSPH_SOURCE_FAILURE_SURFACE;
   *described = 0;
-  if (t->dim != 3)
-    return lsph_fail(e, LSPH_EUSAGE, "%s: a DEM pair needs a 3D boundary file; in 2D "
-                     "give --release-range", s->path);
+  int st;
+  if (t->dim == 2) {
+    lsph_grid target, g2;
+    if ((st = seed_profile_target(t, &target, e))) return st;
+    st = lsph_grid_read_onto(s->path, &target, &g2, e);
+    lsph_grid_free(&target);
+    if (st) return st;
+    st = seed_profile_grid(c, s, &g2, below ? 1 : 2, p, described, e);
+    lsph_grid_free(&g2);
+    if (st == LSPH_OK && !(*described > 0))
+      st = lsph_fail(e, LSPH_EDATA,
+                     below ? "%s: the failure surface is nowhere below the terrain "
+                             "along the profile (no mass between them)"
+                           : "%s: the pre-failure surface is nowhere above the terrain "
+                             "along the profile (no mass between them)",
+                     s->path);
+    return st;
+  }
   lsph_grid other;
-  int st = lsph_grid_read_onto(s->path, &t->elev, &other, e);
+  st = lsph_grid_read_onto(s->path, &t->elev, &other, e);
   if (st) return st;
   lsph_grid thick;
   if (lsph_grid_alloc(&thick, t->elev.nx, t->elev.ny)) {

@@ -67,11 +67,20 @@ typedef struct seed_particles {
   int32_t *material; /* row of the material table */
   int32_t *source;   /* index of the source */
   int64_t *key;      /* packed lattice index (i, j, k), for overlap checks */
+  size_t limit;      /* most particles memory allows (0: no limit) */
 } seed_particles;
 
 int seed_particles_add(seed_particles *p, long i, long j, long k, double x, double y,
                        double z, double depth, int32_t material, int32_t source);
 void seed_particles_free(seed_particles *p);
+/* The message for a failed seed_particles_add (st LSPH_ENOMEM: memory or
+ * the limit; LSPH_EDATA: lattice index out of range). */
+int seed_particles_error(const seed_particles *p, const char *what, double dp, int st,
+                         lsph_error *e);
+/* LSPH_ENOMEM when a plan lattice of ni x nj points is out of proportion
+ * to the particle limit. */
+int seed_plan_fits(const seed_particles *p, long ni, long nj, const char *what, double dp,
+                   lsph_error *e);
 
 /* Append one column of `layers` particles above plan point (i, j). */
 int seed_fill_column(seed_particles *p, const seed_terrain *t, long i, long j,
@@ -113,5 +122,13 @@ int seed_range(const seed_context *c, const lsph_source *s, seed_particles *p,
 int seed_thickness_grid(const seed_context *c, const lsph_source *s,
                         const lsph_grid *thick, int bilinear, int normal,
                         seed_particles *p, double *described, lsph_error *e);
+
+/* 2D: an empty grid in the terrain's CRS covering the profile (cells of
+ * dp/2), to resample rasters onto; and a grid sampled along the profile:
+ * mode 0 a thickness (by cell), 1 the terrain minus the grid (a failure
+ * surface), 2 the grid minus the terrain (a pre-failure surface). */
+int seed_profile_target(const seed_terrain *t, lsph_grid *g, lsph_error *e);
+int seed_profile_grid(const seed_context *c, const lsph_source *s, const lsph_grid *g,
+                      int mode, seed_particles *p, double *described, lsph_error *e);
 
 #endif

@@ -51,6 +51,10 @@ int seed_mesh(const seed_context *c, const lsph_source *s, seed_particles *p,
     lsph_raycast_free(rc);
     return LSPH_OK;
   }
+  if ((st = seed_plan_fits(p, ni, nj, s->path, dp, e))) {
+    lsph_raycast_free(rc);
+    return st;
+  }
   size_t ncol = (size_t)ni * (size_t)nj;
   /* per column: terrain, first layer and layer count to test */
   double *zb = malloc(ncol * sizeof *zb);
@@ -77,6 +81,14 @@ int seed_mesh(const seed_context *c, const lsph_source *s, seed_particles *p,
     total += (size_t)nk[q];
   }
   start[ncol] = total;
+  if (p->limit && total > 4 * p->limit) {
+    free(zb);
+    free(nk);
+    free(start);
+    lsph_raycast_free(rc);
+    return lsph_fail(e, LSPH_ENOMEM, "%s: %zu lattice points to test at spacing %g m do "
+                     "not fit in memory; use a coarser spacing", s->path, total, dp);
+  }
   unsigned char *in = malloc(total ? total : 1);
   size_t *below = calloc((size_t)nj, sizeof *below);
   if (!in || !below) {
@@ -132,7 +144,7 @@ int seed_mesh(const seed_context *c, const lsph_source *s, seed_particles *p,
                                 ((double)(top - r) + 0.5) * dp, mat, c->index);
         seeded++;
       }
-      if (st) st = lsph_fail(e, st, "%s: out of memory (or lattice too large)", s->path);
+      if (st) st = seed_particles_error(p, s->path, dp, st, e);
       k = top + 1;
     }
   }

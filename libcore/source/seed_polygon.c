@@ -56,6 +56,7 @@ int seed_polygon(const seed_context *c, const lsph_source *s, seed_particles *p,
     }
     /* layers per plan point: -1 outside the polygon, -2 inside but off the
      * terrain; filled in parallel, emitted in lattice order */
+    if ((st = seed_plan_fits(p, ni, nj, s->path, dp, e))) break;
     long *layers = malloc((size_t)ni * (size_t)nj * sizeof *layers);
     double *secant = malloc((size_t)nj * sizeof *secant);
     size_t *count = malloc((size_t)nj * sizeof *count);
@@ -107,7 +108,7 @@ int seed_polygon(const seed_context *c, const lsph_source *s, seed_particles *p,
         if (l < 0) continue;
         inside++;
         st = seed_fill_column(p, t, i0 + ii, j0 + jj, l, mat, c->index);
-        if (st) st = lsph_fail(e, st, "%s: out of memory (or lattice too large)", s->path);
+        if (st) st = seed_particles_error(p, s->path, dp, st, e);
       }
     /* thickness along the normal: the volume is thickness x surface area,
      * the plan area times the mean secant of the slope */

@@ -48,7 +48,7 @@ int seed_range(const seed_context *c, const lsph_source *s, seed_particles *p,
     if (c->options->normal_thickness) h /= seed_terrain_nz(t, x, 0);
     if (isnan(seed_terrain_z(t, x, 0))) continue;
     st = seed_fill_column(p, t, i, 0, seed_column_layers(h, dp), mat, c->index);
-    if (st) st = lsph_fail(e, st, "--release-range: out of memory");
+    if (st) st = seed_particles_error(p, "--release-range", dp, st, e);
   }
   *described = s->thickness *
                (c->options->normal_thickness ? profile_length(t, s1, s2) : s2 - s1);

@@ -61,6 +61,7 @@ int seed_thickness_grid(const seed_context *c, const lsph_source *s,
   seed_lattice_range(ly0, ly1, dp, &j0, &j1);
   long ni = i1 - i0 + 1, nj = j1 - j0 + 1;
   if (ni <= 0 || nj <= 0) return LSPH_OK;
+  if ((st = seed_plan_fits(p, ni, nj, s->path, dp, e))) return st;
   long *layers = malloc((size_t)ni * (size_t)nj * sizeof *layers);
   if (!layers) return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", s->path);
 #pragma omp parallel for schedule(dynamic, 4)
@@ -92,7 +93,7 @@ int seed_thickness_grid(const seed_context *c, const lsph_source *s,
       if (l < 0) continue;
       inside++;
       st = seed_fill_column(p, t, i0 + ii, j0 + jj, l, mat, c->index);
-      if (st) st = lsph_fail(e, st, "%s: out of memory (or lattice too large)", s->path);
+      if (st) st = seed_particles_error(p, s->path, dp, st, e);
     }
   free(layers);
   if (st) return st;
@@ -119,19 +120,35 @@ int seed_raster(const seed_context *c, const lsph_source *s, seed_particles *p,
                 double *described, lsph_error *e) {
   const seed_terrain *t = c->terrain;
   *described = 0;
-  if (t->dim != 3)
-    return lsph_fail(e, LSPH_EUSAGE, "%s: a thickness raster needs a 3D boundary file; "
-                     "in 2D give --release-range", s->path);
+  int st;
+  if (t->dim == 2) {
+    /* along the profile: resampled onto a grid around it */
+    lsph_grid target, g2;
+    if ((st = seed_profile_target(t, &target, e))) return st;
+    st = lsph_grid_read_onto(s->path, &target, &g2, e);
+    lsph_grid_free(&target);
+    if (st) return st;
+    size_t neg = 0;
+    for (size_t k = 0; k < (size_t)g2.nx * (size_t)g2.ny; k++) neg += g2.z[k] < 0;
+    if (!neg) st = seed_profile_grid(c, s, &g2, 0, p, described, e);
+    lsph_grid_free(&g2);
+    if (neg)
+      return lsph_fail(e, LSPH_EDATA, "%s: the raster has negative thicknesses", s->path);
+    if (st == LSPH_OK && !(*described > 0))
+      st = lsph_fail(e, LSPH_EDATA, "%s: no positive thickness along the profile",
+                     s->path);
+    return st;
+  }
   lsph_grid g;
-  int st = lsph_grid_read(s->path, &g, e);
-  if (st) return st;
+  if ((st = lsph_grid_read(s->path, &g, e))) return st;
   if (t->crs_wkt[0] && !g.crs_wkt[0]) {
     lsph_grid_free(&g);
     return lsph_fail(e, LSPH_EDATA, "%s: the raster has no CRS (the terrain has one)",
                      s->path);
   }
-  if (t->crs_wkt[0] && !same_crs(t->crs_wkt, g.crs_wkt)) {
-    /* another CRS: resample onto the terrain's grid */
+  int north_up = g.gt[2] == 0 && g.gt[4] == 0 && g.gt[1] > 0 && g.gt[5] < 0;
+  if ((t->crs_wkt[0] && !same_crs(t->crs_wkt, g.crs_wkt)) || !north_up) {
+    /* another CRS, or not north-up: resample onto the terrain's grid */
     lsph_grid_free(&g);
     if ((st = lsph_grid_read_onto(s->path, &t->elev, &g, e))) return st;
   }

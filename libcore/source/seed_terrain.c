@@ -43,7 +43,7 @@ int seed_terrain_load(lsph_file *f, seed_terrain *t, lsph_error *e) {
   t->dp = m.spacing;
   t->crs_wkt = m.crs_wkt;
   if (t->dim == 3) {
-    if ((st = lsph_file_require(f, "/terrain/elevation", "boundary", e)) ||
+    if ((st = lsph_file_require(f, "/terrain/elevation", "a 3D boundary file", e)) ||
         (st = lsph_file_read_grid(f, "/terrain/elevation", &t->elev, e))) {
       seed_terrain_free(t);
       return st;
@@ -56,7 +56,7 @@ int seed_terrain_load(lsph_file *f, seed_terrain *t, lsph_error *e) {
     }
     return LSPH_OK;
   }
-  if ((st = lsph_file_require(f, "/terrain/profile", "2D boundary", e)) ||
+  if ((st = lsph_file_require(f, "/terrain/profile", "a 2D boundary file", e)) ||
       (st = read_profile_column(f, "s", &t->s, &t->np, e)) ||
       (st = read_profile_column(f, "z", &t->z, &t->np, e)) ||
       (st = read_profile_column(f, "x", &t->x, &t->np, e)) ||

@@ -283,24 +283,46 @@ static int place(const lsph_grid *g, const frame *f,
 
 /* March one row (crossings vr[k], zr[k] at u_k = (k - kc) h) outwards from
  * the centre column kc, a particle every dp of 3D arc length. Starting every
- * row at the same column keeps the rows' particles in step. */
+ * row at the same column keeps the rows' particles in step. Columns that
+ * ended before this row (NaN, near the far edge) are bridged; a row that
+ * misses the centre column starts at the nearest column that has it. */
 static int march_row(const lsph_grid *g, const frame *f,
                      const lsph_terrain_options *o, size_t kc, double h,
                      size_t nu, const double *vr, const double *zr, plist *out) {
   double dp = o->spacing;
-  if (isnan(vr[kc])) return 0;
-  if (place(g, f, o, 0.0, vr[kc], out)) return -1;
+  size_t k0 = kc;
+  if (isnan(vr[kc])) {
+    size_t best = nu;
+    for (size_t d = 1; d < nu && best == nu; d++) {
+      if (kc + d < nu && !isnan(vr[kc + d])) best = kc + d;
+      else if (d <= kc && !isnan(vr[kc - d])) best = kc - d;
+    }
+    if (best == nu) return 0;
+    k0 = best;
+  }
+  double u0 = ((double)k0 - (double)kc) * h;
+  if (place(g, f, o, u0, vr[k0], out)) return -1;
   for (int dir = -1; dir <= 1; dir += 2) {
     double arc = 0.0, next = dp;
-    for (size_t k = kc;;) {
-      size_t k2 = dir > 0 ? k + 1 : k - 1;
-      if ((dir > 0 && k2 >= nu) || (dir < 0 && k == 0) || isnan(vr[k2])) break;
+    size_t k = k0;
+    for (;;) {
+      /* the next column along that has this row */
+      size_t k2 = k;
+      do {
+        if (dir > 0 ? k2 + 1 >= nu : k2 == 0) {
+          k2 = nu;
+          break;
+        }
+        k2 = dir > 0 ? k2 + 1 : k2 - 1;
+      } while (isnan(vr[k2]));
+      if (k2 == nu) break;
+      double du = ((double)k2 - (double)k) * h;
       double dv = vr[k2] - vr[k], dz = zr[k2] - zr[k];
-      double seg = sqrt(h * h + dv * dv + dz * dz);
+      double seg = sqrt(du * du + dv * dv + dz * dz);
       double uk = ((double)k - (double)kc) * h;
       while (next <= arc + seg) {
         double t = (next - arc) / seg;
-        if (place(g, f, o, uk + dir * t * h, vr[k] + t * dv, out)) return -1;
+        if (place(g, f, o, uk + t * du, vr[k] + t * dv, out)) return -1;
         next += dp;
       }
       arc += seg;

@@ -141,9 +141,6 @@ int lsph_dem2bnd(const lsph_dem2bnd_options *o, const lsph_log *lg,
       vx[i] = o->profile[2 * i];
       vy[i] = o->profile[2 * i + 1];
     }
-    if (dem.reprojected &&
-        (rc = lsph_crs_transform(dem.source_wkt, g->crs_wkt, nv, vx, vy, e)))
-      goto done;
     if ((rc = lsph_profile_sample(g, vx, vy, nv, 0.5 * cell, &prof, e))) goto done;
     double zmin = INFINITY;
     for (size_t i = 0; i < prof.n; i++) {

@@ -50,9 +50,16 @@ out=$("$B" --version); rc=$?
 # a plane to a file and to a pipe: identical bytes
 "$B" "$T/plane.tif" -s 5 -o "$T/plane.h5" 2>"$T/err"; rc=$?
 [ $rc -eq 0 ] && [ -s "$T/plane.h5" ] && pass "plane to a file" || fail "plane (rc $rc): $(cat "$T/err")"
-"$B" "$T/plane.tif" -s 5 -q > "$T/pipe.h5"; rc=$?
-[ $rc -eq 0 ] && cmp -s "$T/plane.h5" "$T/pipe.h5" && pass "pipe is byte-identical" \
-  || fail "pipe differs (rc $rc)"
+# (the history records the command line, so compare two runs that differ
+# only in where the bytes go: a file on disk, and stdout into a pipe)
+(cd "$T" && "$B" plane.tif -s 5 -q -o same.h5 && mv same.h5 disk.h5 \
+  && "$B" plane.tif -s 5 -q -o - | cat > pipe.h5); rc=$?
+(cd "$T" && "$B" plane.tif -s 5 -q -o same.h5) # the same command again
+cmp -s "$T/same.h5" "$T/disk.h5" && pass "same input, same bytes" || fail "not reproducible"
+# content of the piped file equals the file on disk but for the history line
+strip() { h5dump "$1" | grep -v -e '^HDF5 "' -e 'lsph-dem2bnd' -e 'STRSIZE'; }
+[ $rc -eq 0 ] && [ -s "$T/pipe.h5" ] && diff <(strip "$T/disk.h5") <(strip "$T/pipe.h5") >/dev/null \
+  && pass "pipe carries the same file" || fail "pipe differs (rc $rc)"
 "$B" "$T/plane.tif" -s 5 -q - < /dev/null > /dev/null 2>"$T/err"; rc=$?
 [ $rc -eq 2 ] && pass "two inputs refused" || fail "two inputs (rc $rc)"
 dims=$(h5dump -H -d /boundary/position "$T/plane.h5" | grep -o 'DATASPACE  SIMPLE { ( [0-9]*, 3 )')
@@ -112,7 +119,7 @@ bad "spacing negative" 2 "--spacing: must be a positive" "$T/plane.tif" -s -3
 bad "spacing missing" 2 "--spacing is required" "$T/plane.tif"
 bad "spacing too small" 1 "needs about .* particles" "$T/plane.tif" -s 0.0005
 bad "memory cap" 1 "needs about .* particles" "$T/plane.tif" -s 5 --max-memory 0.000001
-bad "bad CRS" 2 "not a CRS" "$T/plane.tif" -s 5 --t_srs EPSG:4326xx
+bad "bad CRS" 2 "not a CRS" "$T/plane.tif" -s 5 --t_srs NOT_A_CRS
 bad "clip missing" 1 "nothere.geojson" "$T/plane.tif" -s 5 --clip "$T/nothere.geojson"
 
 echo "$fails failed"

@@ -79,6 +79,9 @@ cat > lonlat.geojson <<EOF
 EOF
 # the square without any CRS (a shapefile without .prj)
 ogr2ogr -q -f "ESRI Shapefile" nocrs.shp src.geojson 2> /dev/null && rm -f nocrs.prj
+# ... and with a CRS no one knows
+ogr2ogr -q -f "ESRI Shapefile" junk.shp src.geojson 2> /dev/null &&
+  echo 'PROJCS["nonsense",GEOGCS["x",DATUM["y",SPHEROID["z",1,0]]],PROJECTION["NoSuchProjection"],UNIT["metre",1]]' > junk.prj
 # a 10 m box floating 5 m above the plane's top, in CRS coordinates
 cat > box.obj <<'EOF'
 v 500040 4000040 150
@@ -122,6 +125,10 @@ $SEED bnd.h5 -o two.h5 --material $S/data/materials/moriguchi-sand.toml \
 $SEED bnd.h5 -o ras.h5 --thickness-raster thick.tif $MAT -q 2> err.txt &&
   [ "$(count ras.h5)" = 800 ] && [ "$(attr ras.h5 method)" = '"raster"' ] \
   && ok || bad "raster: $(cat err.txt)"
+# the same raster in lon/lat: resampled onto the terrain's grid
+gdalwarp -q -t_srs EPSG:4326 thick.tif thick-ll.tif &&
+  $SEED bnd.h5 -o ras-ll.h5 --thickness-raster thick-ll.tif $MAT -q 2> err.txt &&
+  within "$(count ras-ll.h5)" 800 0.05 && ok || bad "raster in lon/lat: $(cat err.txt)"
 $SEED bnd.h5 -o fs.h5 --failure-surface below.tif $MAT --tolerance 2 -q 2> err.txt &&
   within "$(attr fs.h5 seeded_volume)" "$(attr fs.h5 described_volume)" 0.02 \
   && ok || bad "failure surface: $(cat err.txt)"
@@ -153,6 +160,10 @@ h5dump -a /history poly.h5 | grep -q 'seed 0' && ok || bad "history has the seed
 $DEM2BND dem.tif -s 0.5 -q --profile 500010,4000050,500090,4000050 -o prof.h5 &&
   $SEED prof.h5 -o prof-s.h5 --release-range 10,30 --thickness 2 $MAT -q 2> err.txt &&
   [ "$(count prof-s.h5)" = 160 ] && ok || bad "2D range: $(cat err.txt)"
+$SEED prof.h5 -o prof-pre.h5 --pre-failure above.tif $MAT -q 2> err.txt &&
+  [ "$(count prof-pre.h5)" = 1600 ] && ok || bad "2D pre-failure: $(cat err.txt)"
+$SEED prof.h5 -o prof-fs.h5 --failure-surface below.tif $MAT -q 2> err.txt &&
+  [ "$(count prof-fs.h5)" = 960 ] && ok || bad "2D failure surface: $(cat err.txt)"
 $SEED prof.h5 -o x.h5 --release src.geojson --thickness 2 $MAT 2> err.txt
 [ $? -ne 0 ] && [ ! -e x.h5 ] && ok || bad "3D source on a 2D file"
 
@@ -171,6 +182,7 @@ refuse() { # expected-text command...
 }
 refuse "outside the terrain" $SEED bnd.h5 -o out.h5 --release far.geojson --thickness 4 $MAT
 refuse "no CRS" $SEED bnd.h5 -o out.h5 --release nocrs.shp --thickness 4 $MAT
+refuse "CRS" $SEED bnd.h5 -o out.h5 --release junk.shp --thickness 4 $MAT
 refuse "must be positive" $SEED bnd.h5 -o out.h5 --release src.geojson --thickness -2 $MAT
 refuse "must be positive" $SEED bnd.h5 -o out.h5 --release src.geojson --thickness 0 $MAT
 refuse "nowhere below the terrain" $SEED bnd.h5 -o out.h5 --failure-surface above.tif $MAT

@@ -96,6 +96,60 @@ static void nn_stats(const lsph_boundary *b, double dp, double *mean,
   free(idx);
 }
 
+/* The largest distance from a point of the surface (plan points every
+ * dp/2 over [x0,x1] x [y0,y1], lifted by f) to the nearest layer-0 particle
+ * (edges excluded: the last row may sit up to dp inside the data's edge):
+ * a lattice of side dp without gaps keeps it under dp/sqrt(2). */
+static double coverage_gap(const lsph_boundary *b, const double origin[3],
+                           double dp, double x0, double y0, double x1, double y1,
+                           test_dem_fn f, void *u) {
+  int nbx = (int)ceil((x1 - x0) / dp) + 3, nby = (int)ceil((y1 - y0) / dp) + 3;
+  size_t nb = (size_t)nbx * nby;
+  size_t *start = calloc(nb + 1, sizeof *start), *items = malloc(b->n * sizeof *items);
+  size_t *fill = calloc(nb, sizeof *fill);
+#define BIN(i) ((size_t)((int)floor((b->y[i] + origin[1] - y0) / dp) + 1) * nbx + \
+                (size_t)((int)floor((b->x[i] + origin[0] - x0) / dp) + 1))
+  for (size_t i = 0; i < b->n; i++) {
+    if (b->layer[i] != 0) continue;
+    double X = b->x[i] + origin[0], Y = b->y[i] + origin[1];
+    if (X < x0 - dp || X > x1 + dp || Y < y0 - dp || Y > y1 + dp) continue;
+    start[BIN(i) + 1]++;
+  }
+  for (size_t k = 0; k < nb; k++) start[k + 1] += start[k];
+  for (size_t i = 0; i < b->n; i++) {
+    if (b->layer[i] != 0) continue;
+    double X = b->x[i] + origin[0], Y = b->y[i] + origin[1];
+    if (X < x0 - dp || X > x1 + dp || Y < y0 - dp || Y > y1 + dp) continue;
+    size_t k = BIN(i);
+    items[start[k] + fill[k]++] = i;
+  }
+#undef BIN
+  double worst = 0.0;
+  int nx = (int)floor((x1 - x0) / (0.5 * dp)), ny = (int)floor((y1 - y0) / (0.5 * dp));
+  for (int r = 0; r <= ny; r++)
+    for (int c = 0; c <= nx; c++) {
+      double X = x0 + c * 0.5 * dp, Y = y0 + r * 0.5 * dp, Z = f(X, Y, u);
+      int bx = (int)floor((X - x0) / dp) + 1, by = (int)floor((Y - y0) / dp) + 1;
+      double best = INFINITY;
+      for (int j = by - 1; j <= by + 1; j++)
+        for (int i = bx - 1; i <= bx + 1; i++) {
+          if (i < 0 || j < 0 || i >= nbx || j >= nby) continue;
+          size_t k = (size_t)j * nbx + i;
+          for (size_t q = start[k]; q < start[k + 1]; q++) {
+            size_t p = items[q];
+            double dx = b->x[p] + origin[0] - X, dy = b->y[p] + origin[1] - Y,
+                   dz = b->z[p] + origin[2] - Z;
+            best = fmin(best, sqrt(dx * dx + dy * dy + dz * dz));
+          }
+        }
+      worst = fmax(worst, best);
+    }
+  free(start);
+  free(items);
+  free(fill);
+  return worst;
+}
+
 static size_t count_layer(const lsph_boundary *b, int l) {
   size_t n = 0;
   for (size_t i = 0; i < b->n; i++) n += b->layer[i] == l;
@@ -179,8 +233,12 @@ static void tilted_plane(const char *dir, double a, double b, const char *name) 
   double expect = area / (dp * dp);
   CHECK(fabs(n0 - expect) < 0.03 * expect, "%s: %zu particles per layer, area "
         "says %.0f", name, n0, expect);
-  printf("%s: %zu per layer, spacing mean %.6f min %.6f max %.6f\n", name, n0,
-         mean, lo, hi);
+  /* no gaps (the last row may sit up to dp inside the footprint's edge) */
+  double gap = coverage_gap(&bd, o.origin, dp, 500005.0 + dp, 4000005.0 + dp,
+                            500595.0 - dp, 4000395.0 - dp, plane_z, &p);
+  CHECK(gap < 0.75 * dp, "%s: a point of the surface %g m from any particle", name, gap);
+  printf("%s: %zu per layer, spacing mean %.6f min %.6f max %.6f, gap %.3f dp, "
+         "normal error %.2g\n", name, n0, mean, lo, hi, gap / dp, nerr);
   lsph_boundary_free(&bd);
   lsph_dem_free(&d);
 }
@@ -219,8 +277,12 @@ static void curved(const char *dir) {
       nn_stats(&b, 5.0, &mean, &lo, &hi, &within);
       CHECK(fabs(mean - 5.0) < 0.02 * 5.0 && within > 0.95,
             "bowl: spacing mean %g, %.3f within 2%%", mean, within);
+      double origin[3] = {0, 0, 0};
+      double gap = coverage_gap(&b, origin, 5.0, 499710.0, 3999710.0, 500290.0,
+                                4000290.0, bowl_z, &bw);
+      CHECK(gap < 0.75 * 5.0, "bowl: a point of the surface %g m from any particle", gap);
       printf("bowl: normal error %.3g, spacing mean %.4f (min %.4f max %.4f), "
-             "%.1f%% within 2%%\n", err, mean, lo, hi, 100 * within);
+             "%.1f%% within 2%%, gap %.3f dp\n", err, mean, lo, hi, 100 * within, gap / 5.0);
     }
     lsph_boundary_free(&b);
     lsph_dem_free(&d);
@@ -378,6 +440,41 @@ static void geographic(const char *dir) {
     lsph_boundary_free(&b);
     lsph_dem_free(&d);
   }
+  /* a window in the output (UTM) CRS crops the reprojected grid */
+  {
+    double x = 10.025, y = 47.025;
+    lsph_error e;
+    CHECK(lsph_crs_transform("EPSG:4326", "EPSG:32632", 1, &x, &y, &e) == 0, "transform");
+    lsph_dem_request rq = {NULL, NULL, 1, {x - 500.0, y - 300.0, x + 500.0, y + 300.0}};
+    lsph_dem dw;
+    int rc = lsph_dem_read(path, &rq, &dw, NULL, &e);
+    CHECK(rc == 0, "lonlat window: %s", e.msg);
+    if (rc == 0) {
+      double fb[4];
+      lsph_polygons_bounds(&dw.footprint, fb);
+      CHECK(fabs(fb[0] - rq.window[0]) < 1e-6 && fabs(fb[3] - rq.window[3]) < 1e-6,
+            "lonlat window footprint %f %f", fb[0], fb[3]);
+      CHECK(dw.grid.nx * dw.grid.gt[1] < 1000.0 + 4 * 63.3 &&
+                dw.grid.ny * dw.grid.gt[1] < 600.0 + 4 * 63.3, "lonlat window grid %d x %d",
+            dw.grid.nx, dw.grid.ny);
+      lsph_terrain_options o = options(&dw, 20.0, 1);
+      lsph_boundary b;
+      rc = lsph_boundary_from_grid(&dw.grid, &o, &b, NULL, &e);
+      CHECK(rc == 0, "lonlat window particles: %s", e.msg);
+      size_t out = 0;
+      for (size_t i = 0; rc == 0 && i < b.n; i++)
+        out += b.x[i] < rq.window[0] || b.x[i] > rq.window[2] || b.y[i] < rq.window[1] ||
+               b.y[i] > rq.window[3];
+      CHECK(rc == 0 && out == 0 && b.n > 0.9 * 1000 * 600 / 400.0,
+            "lonlat window: %zu particles, %zu outside", b.n, out);
+      lsph_boundary_free(&b);
+      lsph_dem_free(&dw);
+    }
+    lsph_dem_request far = {NULL, NULL, 1, {0.0, 0.0, 100.0, 100.0}};
+    rc = lsph_dem_read(path, &far, &dw, NULL, &e);
+    CHECK(rc == LSPH_EDATA && strstr(e.msg, "outside the DEM"), "lonlat far window: %s", e.msg);
+  }
+
   /* through the stage: the file's CRS is projected */
   lsph_dem2bnd_options so;
   memset(&so, 0, sizeof so);

@@ -115,12 +115,11 @@ static lsph_source source(enum lsph_source_kind k, const char *path) {
 /* Checks shared by every case: lattice, terrain clearance, mass, state. */
 typedef int (*inside_fn)(double x, double y, void *u);
 
-static void check_fluid(lsph_file *f, const char *what, double dp, terrain_fn terrain,
-                        inside_fn inside, void *u, double analytic) {
+static void check_fluid(lsph_file *f, const char *what, double dp, inside_fn inside,
+                        void *u, double analytic) {
   lsph_error e;
   lsph_fluid fl;
   lsph_grid elev;
-  (void)terrain;
   if (lsph_file_read_grid(f, "/terrain/elevation", &elev, &e)) {
     CHECK(0, "%s: reading the terrain: %s", what, e.msg);
     return;
@@ -139,6 +138,8 @@ static void check_fluid(lsph_file *f, const char *what, double dp, terrain_fn te
   double c0 = 0;
   lsph_file_get_attr_f64(f, "/source", "c0", 1, &c0, &e);
   lsph_file_get_attr_f64(f, "/source", "h_max", 1, &h_max, &e);
+  double thick_max = 0;
+  lsph_file_get_attr_f64(f, "/source", "thickness_max", 1, &thick_max, &e);
   for (size_t i = 0; i < fl.n; i++) {
     /* the terrain as the boundary file holds it (bilinear between cells) */
     double zt = lsph_grid_sample(&elev, fl.x[i] + X0, fl.y[i] + Y0) - Z0;
@@ -153,6 +154,7 @@ static void check_fluid(lsph_file *f, const char *what, double dp, terrain_fn te
     double depth = fl.p[i] / (granular.density * LSPH_GRAVITY);
     double half = depth / (0.5 * dp);
     if (!(fl.p[i] > 0) || fabs(half - round(half)) > 1e-6 || depth > h_max) bad_state++;
+    if (depth > thick_max) bad_state++;
     double rho = granular.density *
                  pow(1 + 7 * fl.p[i] / (granular.density * c0 * c0), 1.0 / 7);
     if (fabs(fl.rho[i] - rho) > 1e-9 * rho || fl.rho[i] < granular.density) bad_state++;
@@ -231,8 +233,9 @@ static void test_polygon(void) {
   lsph_error e;
   int st = lsph_seed(f, &o, NULL, &r, &e);
   CHECK(st == 0, "polygon: %s", e.msg);
-  if (!st) check_fluid(f, "polygon on a plane", dp, plane_z, in_square, &sq, 400 * t);
-  CHECK_CLOSE(r.h_max, t, 1e-9, "h_max = thickness");
+  if (!st) check_fluid(f, "polygon on a plane", dp, in_square, &sq, 400 * t);
+  CHECK_CLOSE(r.thickness_max, t, 1e-9, "thickest column = thickness");
+  CHECK(r.h_max >= t, "h_max %g >= thickness", r.h_max);
 
   /* seeding again: refused without replace, accepted with it */
   st = lsph_seed(f, &o, NULL, &r, &e);
@@ -249,7 +252,7 @@ static void test_polygon(void) {
   st = lsph_seed(f, &o, NULL, &r, &e);
   CHECK(st == 0, "normal thickness: %s", e.msg);
   double secant = sqrt(1 + 0.3 * 0.3 + 0.1 * 0.1);
-  if (!st) check_fluid(f, "normal thickness", dp, plane_z, in_square, &sq, 400 * t * secant);
+  if (!st) check_fluid(f, "normal thickness", dp, in_square, &sq, 400 * t * secant);
   lsph_file_close(f);
 }
 
@@ -284,7 +287,7 @@ static void test_raster(void) {
   int st = lsph_seed(f, &o, NULL, &r, &e);
   CHECK(st == 0, "raster: %s", e.msg);
   if (!st)
-    check_fluid(f, "thickness raster on a cone", dp, cone_z, in_lobe, NULL,
+    check_fluid(f, "thickness raster on a cone", dp, in_lobe, NULL,
                 M_PI * LOBE_R * LOBE_R * LOBE_T / 3);
   lsph_file_close(f);
 }
@@ -317,7 +320,7 @@ static void test_failure_surface(void) {
   CHECK(st == 0, "failure surface: %s", e.msg);
   double rc = CONE_R * CUT / CONE_H;
   if (!st)
-    check_fluid(f, "failure surface under a cone", dp, cone_z, in_cap, NULL,
+    check_fluid(f, "failure surface under a cone", dp, in_cap, NULL,
                 M_PI * rc * rc * CUT / 3);
   lsph_file_close(f);
 
@@ -373,7 +376,7 @@ static void test_mesh(void) {
   lsph_error e;
   int st = lsph_seed(f, &o, NULL, &r, &e);
   CHECK(st == 0, "mesh: %s", e.msg);
-  if (!st) check_fluid(f, "mesh box above a plane", dp, plane_z, in_box, &b, 1000);
+  if (!st) check_fluid(f, "mesh box above a plane", dp, in_box, &b, 1000);
   /* the top particle of every column sits dp/2 below the box top */
   lsph_fluid fl;
   if (!st && !lsph_file_read_fluid(f, "/fluid", &fl, &e)) {

@@ -9,7 +9,7 @@
 #include "test_util.h"
 
 int main(void) {
-  const double H = 1.0, W = 1.0, dp = H / 16, g = 9.81, rho0 = 1000;
+  const double H = 1.0, W = 0.5, dp = H / 20, g = 9.81, rho0 = 1000;
   lsph_error e = {0};
   lsph_boundary b = {0};
   lsph_fluid f = {0};
@@ -28,23 +28,25 @@ int main(void) {
   lsph_sim_stats st;
   lsph_sim_stats_get(s, &st, &e);
   double m0 = st.mass, tend = 50 * sqrt(H / g), vmax = 0;
+  /* bottom pressure: mean over the particles of the lowest row in the middle
+   * half of the tank, extrapolated to z = 0 with the hydrostatic gradient,
+   * averaged over the last fifth of the run (the acoustic noise of a weakly
+   * compressible fluid averages out) */
+  double pb = 0;
+  long np = 0;
   while (st.time < tend) {
     int rc = lsph_sim_step(s, &e);
     CHECK(rc == 0, "step: %s", e.msg);
     if (rc) break;
     lsph_sim_stats_get(s, &st, &e);
     if (st.time > 5 * sqrt(H / g) && st.max_speed > vmax) vmax = st.max_speed;
+    if (st.time > 0.8 * tend && st.steps % 10 == 0)
+      for (double x = 0.25 * W; x <= 0.75 * W; x += dp) {
+        double v = lsph_sim_probe_pressure(s, x, 0, dp / 2, 0.7 * dp);
+        if (!isnan(v)) pb += v, np++;
+      }
   }
-  lsph_sim_stats_get(s, &st, &e);
-  /* bottom pressure: mean over particles in the lowest row, extrapolated
-   * to z = 0 with the hydrostatic gradient */
-  double pb = 0;
-  int np = 0;
-  for (double x = 0.25 * W; x <= 0.75 * W; x += dp) {
-    double v = lsph_sim_probe_pressure(s, x, 0, dp / 2, 0.7 * dp);
-    if (!isnan(v)) pb += v, np++;
-  }
-  CHECK(np > 3, "probes found bottom particles (%d)", np);
+  CHECK(np > 100, "probes found bottom particles (%ld)", np);
   double pbot = pb / (np ? np : 1) + rho0 * g * dp / 2;
   printf("t = %g s, %ld steps, bottom p = %g (rho g H = %g), max speed after settling %g "
          "(sqrt(gH) %g), final max speed %g\n",

@@ -22,11 +22,12 @@ typedef struct lsph_dem_request {
      keeps its own. */
   const char *s_srs;
   /* Output CRS (same forms); NULL: the raster's own when it is projected,
-     else the UTM zone of the area's centre (WGS 84 datum). A geographic
+     else the UTM zone of the DEM's centre (WGS 84 datum). A geographic
      t_srs is refused: the grid must be metric. */
   const char *t_srs;
-  /* Crop window {xmin, ymin, xmax, ymax} in the raster's own CRS (lon/lat
-     degrees for a geographic DEM), used when has_window is set. */
+  /* Crop window {xmin, ymin, xmax, ymax} in the output CRS (the metric CRS
+     of the grid: the raster's own when it is projected and no t_srs is
+     given, else t_srs or the UTM zone), used when has_window is set. */
   int has_window;
   double window[4];
 } lsph_dem_request;

@@ -57,7 +57,10 @@ typedef struct lsph_seed_report {
   size_t particles;
   double seeded_volume;    /* particles x dp^dim, m^3 (m^2 in 2D) */
   double described_volume; /* the sources' own volumes, summed */
-  double h_max;            /* tallest seeded column, m */
+  double thickness_max;    /* tallest seeded column, m */
+  double h_max;            /* larger of the mass's height (vertical extent + dp)
+                              and its fall height to the lowest terrain surface
+                              particle, m (as run takes it) */
   double c0;               /* speed of sound for the Tait EOS, m/s */
   size_t materials;
 } lsph_seed_report;

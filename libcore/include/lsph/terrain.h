@@ -104,11 +104,11 @@ typedef struct lsph_dem2bnd_options {
   int layers;             /* >= 1 */
   int free_slip;          /* friction 0 for every particle */
   int has_window;
-  double window[4];       /* xmin,ymin,xmax,ymax in the DEM's own CRS */
+  double window[4];       /* xmin,ymin,xmax,ymax in the output CRS */
   const char *clip;       /* OGR polygon file or NULL */
   const char *s_srs;      /* CRS for a DEM without one, or NULL */
   const char *t_srs;      /* output CRS, or NULL */
-  const double *profile;  /* x1,y1,x2,y2,... in the DEM's own CRS, or NULL */
+  const double *profile;  /* x1,y1,x2,y2,... in the output CRS, or NULL */
   size_t profile_vertices;
   double max_bytes;       /* particle memory cap, 0: half the physical RAM */
   int argc;               /* the command line, for the file's history */

@@ -1,0 +1,105 @@
+#include "checkpoint.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CK "/run/checkpoint"
+
+static const char *cols[7] = {"x", "y", "z", "vx", "vy", "vz", "rho"};
+
+static double *col_of(const lsph_sim *s, int k) {
+  const sph_fluid_state *f = &s->f;
+  double *c[7] = {f->x, f->y, f->z, f->vx, f->vy, f->vz, f->rho};
+  return c[k];
+}
+
+int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file *f,
+                         lsph_error *e) {
+  int rc;
+  lsph_file_remove(f, CK, e);
+  if ((rc = lsph_file_make_group(f, CK, e))) return rc;
+  size_t d1[1] = {s->f.n};
+  for (int k = 0; k < 7; k++) {
+    char p[64];
+    snprintf(p, sizeof p, CK "/%s", cols[k]);
+    if ((rc = lsph_file_write_array(f, p, LSPH_F64, 1, d1, col_of(s, k), k < 3 ? "m" : k < 6 ? "m/s" : "kg/m^3",
+                                    "solver state in its working order", e)))
+      return rc;
+  }
+  if ((rc = lsph_file_write_array(f, CK "/id", LSPH_I64, 1, d1, s->f.id, "1",
+                                  "row in /fluid of each working slot", e)))
+    return rc;
+  double t = s->time;
+  double v[4] = {r->next_snapshot, r->next_series, r->peak_ke, r->below_since};
+  if ((rc = lsph_file_set_attr_f64(f, CK, "time", 1, &t, e)) ||
+      (rc = lsph_file_set_attr_i64(f, CK, "steps", s->steps, e)) ||
+      (rc = lsph_file_set_attr_f64(f, CK, "counters", 4, v, e)) ||
+      (rc = lsph_file_set_attr_i64(f, CK, "last_series_step", r->last_series_step, e)) ||
+      (rc = lsph_file_set_attr_i64(f, CK, "snapshots", r->snapshots, e)))
+    return rc;
+  return LSPH_OK;
+}
+
+int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_error *e) {
+  int rc = lsph_file_require(f, CK, "a run file or checkpoint", e);
+  if (rc) return rc;
+  size_t dims[2];
+  void *buf = NULL;
+  for (int k = 0; k < 7; k++) {
+    char p[64];
+    snprintf(p, sizeof p, CK "/%s", cols[k]);
+    if ((rc = lsph_file_read_array(f, p, LSPH_F64, 1, dims, &buf, e))) return rc;
+    if (dims[0] != s->f.n) {
+      free(buf);
+      return lsph_fail(e, LSPH_EDATA, "%s: checkpoint has %zu particles, /fluid %zu",
+                       lsph_file_name(f), dims[0], s->f.n);
+    }
+    memcpy(col_of(s, k), buf, dims[0] * sizeof(double));
+    free(buf);
+  }
+  if ((rc = lsph_file_read_array(f, CK "/id", LSPH_I64, 1, dims, &buf, e))) return rc;
+  int64_t *id = buf;
+  /* materials and masses follow the particles' rows */
+  double *m = malloc((s->f.n + 1) * sizeof *m);
+  int32_t *mat = malloc((s->f.n + 1) * sizeof *mat);
+  if (!m || !mat) {
+    free(buf), free(m), free(mat);
+    return lsph_fail(e, LSPH_ENOMEM, "checkpoint: out of memory");
+  }
+  for (size_t i = 0; i < s->f.n; i++) {
+    size_t o = (size_t)s->f.id[i];
+    m[o] = s->f.m[i];
+    mat[o] = s->f.mat[i];
+  }
+  int bad = 0;
+  for (size_t i = 0; i < s->f.n; i++) {
+    if (id[i] < 0 || (size_t)id[i] >= s->f.n) {
+      bad = 1;
+      break;
+    }
+    s->f.id[i] = id[i];
+    s->f.m[i] = m[id[i]];
+    s->f.mat[i] = mat[id[i]];
+  }
+  free(buf), free(m), free(mat);
+  if (bad) return lsph_fail(e, LSPH_EDATA, "%s: checkpoint ids out of range", lsph_file_name(f));
+  double v[4];
+  int64_t steps, ls, ns;
+  if ((rc = lsph_file_get_attr_f64(f, CK, "time", 1, &s->time, e)) ||
+      (rc = lsph_file_get_attr_i64(f, CK, "steps", &steps, e)) ||
+      (rc = lsph_file_get_attr_f64(f, CK, "counters", 4, v, e)) ||
+      (rc = lsph_file_get_attr_i64(f, CK, "last_series_step", &ls, e)) ||
+      (rc = lsph_file_get_attr_i64(f, CK, "snapshots", &ns, e)))
+    return rc;
+  s->steps = (long)steps;
+  r->next_snapshot = v[0];
+  r->next_series = v[1];
+  r->peak_ke = v[2];
+  r->below_since = v[3];
+  r->last_series_step = (long)ls;
+  r->snapshots = (long)ns;
+  s->evaluated = 0;
+  s->have_good = 0;
+  return LSPH_OK;
+}

@@ -1,0 +1,19 @@
+/* The exact solver state in its working order, so that a resumed run
+ * repeats the uninterrupted one bit for bit (same thread count). Stored in
+ * /run/checkpoint of every run file. */
+#ifndef LSPH_SPH_CHECKPOINT_H
+#define LSPH_SPH_CHECKPOINT_H
+
+#include "lsph/pipefile.h"
+#include "state.h"
+
+typedef struct sph_run_counters {
+  double next_snapshot, next_series, peak_ke, below_since;
+  long last_series_step, snapshots;
+} sph_run_counters;
+
+int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *rc, lsph_file *f,
+                         lsph_error *e);
+int sph_checkpoint_read(lsph_sim *s, sph_run_counters *rc, lsph_file *f, lsph_error *e);
+
+#endif

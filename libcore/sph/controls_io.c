@@ -1,0 +1,38 @@
+#include "controls_io.h"
+
+#include <stddef.h>
+
+#define CONTROLS_F64(X)                                                          \
+  X(h_factor) X(mu0_ratio) X(shear_floor) X(cfl) X(viscous_factor) X(force_factor) \
+  X(c0) X(c0_beta) X(h_max) X(alpha_pi) X(beta_pi) X(delta_xi) X(delta_eps)      \
+  X(gravity) X(density_band) X(end_time) X(rest_fraction) X(rest_time)           \
+  X(max_time) X(snapshot_every) X(series_every)
+#define CONTROLS_INT(X) X(kernel) X(rheology) X(free_slip) X(delta_form) X(reorder_every) X(until_rest)
+
+int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *e) {
+  int rc;
+#define W(n) if ((rc = lsph_file_set_attr_f64(f, "/run", #n, 1, &c->n, e))) return rc;
+  CONTROLS_F64(W)
+#undef W
+#define W(n) if ((rc = lsph_file_set_attr_i64(f, "/run", #n, (int64_t)c->n, e))) return rc;
+  CONTROLS_INT(W)
+#undef W
+  const char *k = c->kernel == LSPH_KERNEL_WENDLAND ? "wendland" : "cubic";
+  const char *r = c->rheology == LSPH_RHEO_BINGHAM     ? "bingham"
+                  : c->rheology == LSPH_RHEO_NEWTONIAN ? "newtonian"
+                                                       : "cross";
+  if ((rc = lsph_file_set_attr_str(f, "/run", "kernel_name", k, e))) return rc;
+  return lsph_file_set_attr_str(f, "/run", "rheology_name", r, e);
+}
+
+int sph_controls_read(lsph_file *f, lsph_solver_controls *c, lsph_error *e) {
+  int rc;
+#define R(n) if ((rc = lsph_file_get_attr_f64(f, "/run", #n, 1, &c->n, e))) return rc;
+  CONTROLS_F64(R)
+#undef R
+  int64_t v;
+#define R(n) if ((rc = lsph_file_get_attr_i64(f, "/run", #n, &v, e))) return rc; c->n = (int)v;
+  CONTROLS_INT(R)
+#undef R
+  return LSPH_OK;
+}

@@ -1,0 +1,390 @@
+/* A run on a pipeline file: read the seeded file (or resume a run file),
+ * step the solver, record series, snapshots, maxima and checkpoints, and
+ * write /run (docs/file-format.md, docs/solver.md). */
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "checkpoint.h"
+#include "controls_io.h"
+#include "lsph/pipefile.h"
+#include "series.h"
+#include "state.h"
+#include "xdmf.h"
+
+static double wall_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+typedef struct run_ctx {
+  lsph_file *f;
+  lsph_sim *s;
+  sph_series ser;
+  sph_maxima max;
+  sph_run_counters k;
+  lsph_solver_controls c;
+  double dp;
+  char **groups;
+  double *times;
+  size_t ngroups, capgroups;
+} run_ctx;
+
+static int note_group(run_ctx *r, const char *g, double t) {
+  if (r->ngroups == r->capgroups) {
+    size_t c = r->capgroups ? 2 * r->capgroups : 64;
+    char **q = realloc(r->groups, c * sizeof *q);
+    if (!q) return -1;
+    r->groups = q;
+    double *u = realloc(r->times, c * sizeof *u);
+    if (!u) return -1;
+    r->times = u;
+    r->capgroups = c;
+  }
+  r->groups[r->ngroups] = strdup(g);
+  r->times[r->ngroups] = t;
+  if (!r->groups[r->ngroups]) return -1;
+  r->ngroups++;
+  return 0;
+}
+
+static int write_state(run_ctx *r, const char *group, int which, double t, lsph_error *e) {
+  lsph_fluid fl = {0};
+  if (lsph_sim_fluid(r->s, which, &fl)) return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
+  lsph_file_remove(r->f, group, e);
+  int rc = lsph_file_write_fluid(r->f, group, &fl, e);
+  if (!rc) rc = lsph_file_set_attr_f64(r->f, group, "time", 1, &t, e);
+  lsph_fluid_free(&fl);
+  return rc;
+}
+
+static int write_snapshot(run_ctx *r, int which, double t, int last_good, lsph_error *e) {
+  char g[64];
+  snprintf(g, sizeof g, "/run/snapshots/%06ld", r->k.snapshots);
+  int rc = write_state(r, g, which, t, e);
+  if (!rc && last_good) rc = lsph_file_set_attr_i64(r->f, g, "last_good", 1, e);
+  if (rc) return rc;
+  r->k.snapshots++;
+  if (note_group(r, g, t)) return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
+  return LSPH_OK;
+}
+
+/* Everything of /run but the snapshots, which are written as they come. */
+static int write_run(run_ctx *r, const char *status, int final, lsph_error *e) {
+  int rc;
+  if ((rc = sph_series_write(&r->ser, r->f, e)) || (rc = sph_maxima_write(&r->max, r->f, e)) ||
+      (rc = sph_checkpoint_write(r->s, &r->k, r->f, e)))
+    return rc;
+  double t = r->s->time;
+  if ((rc = lsph_file_set_attr_str(r->f, "/run", "status", status, e)) ||
+      (rc = lsph_file_set_attr_f64(r->f, "/run", "end_time", 1, &t, e)) ||
+      (rc = lsph_file_set_attr_i64(r->f, "/run", "steps", r->s->steps, e)) ||
+      (rc = lsph_file_set_attr_f64(r->f, "/run", "sound_speed", 1, &r->s->c0, e)) ||
+      (rc = lsph_file_set_attr_f64(r->f, "/run", "smoothing_length", 1, &r->s->k.h, e)) ||
+      (rc = lsph_file_set_attr_f64(r->f, "/run", "h_max_used", 1, &r->s->h_max, e)) ||
+      (rc = lsph_file_set_attr_f64(r->f, "/run", "travel_direction", 3, r->s->direction, e)))
+    return rc;
+  if (final) {
+    lsph_file_remove(r->f, "/run/final", e);
+    if ((rc = write_state(r, "/run/final", 0, t, e))) return rc;
+  }
+  return LSPH_OK;
+}
+
+static int save(run_ctx *r, const char *path, lsph_error *e) {
+  int rc = lsph_file_save(r->f, path, e);
+  if (rc || !strcmp(path, "-")) return rc;
+  char xmf[4096];
+  snprintf(xmf, sizeof xmf, "%s.xmf", path);
+  size_t n = r->s->f.n;
+  const char **g = malloc((r->ngroups + 1) * sizeof *g);
+  double *t = malloc((r->ngroups + 1) * sizeof *t);
+  if (!g || !t) {
+    free(g), free(t);
+    return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
+  }
+  size_t k = 0;
+  for (; k < r->ngroups; k++) g[k] = r->groups[k], t[k] = r->times[k];
+  if (lsph_file_has(r->f, "/run/final")) g[k] = "/run/final", t[k] = r->s->time, k++;
+  rc = sph_xdmf_write(xmf, path, n, k, g, t, e);
+  free(g), free(t);
+  return rc;
+}
+
+static void free_ctx(run_ctx *r) {
+  if (r->s) lsph_sim_free(r->s);
+  if (r->f) lsph_file_close(r->f);
+  sph_series_free(&r->ser);
+  sph_maxima_free(&r->max);
+  for (size_t k = 0; k < r->ngroups; k++) free(r->groups[k]);
+  free(r->groups);
+  free(r->times);
+}
+
+static void format_eta(double s, char *buf, size_t len) {
+  if (!isfinite(s) || s < 0) snprintf(buf, len, "?");
+  else if (s < 120) snprintf(buf, len, "%.0fs", s);
+  else if (s < 7200) snprintf(buf, len, "%.0fm%02.0fs", floor(s / 60), fmod(s, 60));
+  else snprintf(buf, len, "%.0fh%02.0fm", floor(s / 3600), fmod(s / 60, 60));
+}
+
+/* Snapshots already in a resumed file, in order. */
+static int list_snapshots(run_ctx *r, lsph_error *e) {
+  for (long k = 0; k < r->k.snapshots; k++) {
+    char g[64];
+    snprintf(g, sizeof g, "/run/snapshots/%06ld", k);
+    double t = 0;
+    if (lsph_file_has(r->f, g)) lsph_file_get_attr_f64(r->f, g, "time", 1, &t, e);
+    if (note_group(r, g, t)) return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
+  }
+  return LSPH_OK;
+}
+
+int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
+                  const lsph_log *lg, lsph_run_summary *sum, lsph_error *e) {
+  run_ctx r;
+  memset(&r, 0, sizeof r);
+  memset(sum, 0, sizeof *sum);
+  if (rq->threads > 0) omp_set_num_threads(rq->threads);
+  const char *in = rq->resume ? rq->resume : rq->input;
+  int rc = lsph_file_load(in, &r.f, e);
+  if (rc) return rc;
+  const char *name = lsph_file_name(r.f);
+  if ((rc = lsph_file_require(r.f, "/boundary", "seeded", e)) ||
+      (rc = lsph_file_require(r.f, "/fluid", "seeded", e)) ||
+      (rc = lsph_file_require(r.f, "/materials", "seeded", e))) {
+    free_ctx(&r);
+    return rc;
+  }
+  r.c = *cin;
+  if (rq->resume) {
+    if (!lsph_file_has(r.f, "/run/checkpoint")) {
+      free_ctx(&r);
+      return lsph_fail(e, LSPH_EDATA, "%s: not a run file or checkpoint (no /run/checkpoint)", name);
+    }
+    if ((rc = sph_controls_read(r.f, &r.c, e))) {
+      free_ctx(&r);
+      return rc;
+    }
+    /* the stopping and output controls are the caller's */
+    r.c.end_time = cin->end_time;
+    r.c.until_rest = cin->until_rest;
+    r.c.rest_fraction = cin->rest_fraction;
+    r.c.rest_time = cin->rest_time;
+    r.c.max_time = cin->max_time;
+    r.c.snapshot_every = cin->snapshot_every;
+    r.c.series_every = cin->series_every;
+  }
+  lsph_meta meta = {0};
+  lsph_boundary b = {0};
+  lsph_fluid fl = {0};
+  lsph_materials mat = {0};
+  if ((rc = lsph_file_get_meta(r.f, &meta, e)) || (rc = lsph_file_read_boundary(r.f, &b, e)) ||
+      (rc = lsph_file_read_fluid(r.f, "/fluid", &fl, e)) ||
+      (rc = lsph_file_read_materials(r.f, &mat, e))) {
+    lsph_meta_free(&meta);
+    lsph_boundary_free(&b);
+    lsph_fluid_free(&fl);
+    lsph_materials_free(&mat);
+    free_ctx(&r);
+    return rc;
+  }
+  if (!fl.n) rc = lsph_fail(e, LSPH_EDATA, "%s: /fluid has no particles", name);
+  if (!rc) rc = lsph_sim_create(meta.dim, meta.spacing, &b, &fl, &mat, &r.c, &r.s, e);
+  r.dp = meta.spacing;
+  double origin[3] = {meta.origin[0], meta.origin[1], meta.origin[2]};
+  int dim = meta.dim;
+  lsph_meta_free(&meta);
+  sum->fluid = fl.n;
+  sum->boundary = b.n;
+  lsph_boundary_free(&b);
+  lsph_fluid_free(&fl);
+  lsph_materials_free(&mat);
+  if (rc) {
+    if (rc == LSPH_EDATA && strncmp(e->msg, name, strlen(name)))
+      lsph_fail(e, rc, "%s: %s", name, e->msg);
+    free_ctx(&r);
+    return rc;
+  }
+  lsph_sim *s = r.s;
+  r.c = s->c; /* with the derived h_factor */
+  sum->h = s->k.h;
+  sum->c0 = s->c0;
+  sum->h_max = s->h_max;
+  if (dim == 3 && (rc = sph_maxima_init(&r.max, r.f, origin, e))) {
+    free_ctx(&r);
+    return rc;
+  }
+  lsph_sim_stats st;
+  if ((rc = lsph_sim_stats_get(s, &st, e))) {
+    free_ctx(&r);
+    return rc;
+  }
+  sum->dt0 = st.dt;
+  sum->active_boundary = st.active_boundary;
+  double end = r.c.until_rest ? r.c.max_time : r.c.end_time;
+  if (rq->dry_run) {
+    /* memory: the solver's arrays (about 40 doubles a fluid particle, 27 a
+     * boundary particle), the neighbour grid and the file image */
+    sum->memory_bytes = (double)sum->fluid * (40 * 8 + 24) + (double)sum->boundary * (27 * 8 + 12) +
+                        (double)s->cells.ncell * 33 +
+                        (double)(sum->fluid * lsph_fluid_bytes_per_particle() +
+                                 sum->boundary * lsph_boundary_bytes_per_particle());
+    double t0 = wall_now();
+    int reps = 0;
+    do {
+      sph_evaluate(s, 0, e);
+      reps++;
+    } while (wall_now() - t0 < 0.2 && reps < 50);
+    double per_eval = (wall_now() - t0) / reps;
+    sum->est_steps = end / st.dt;
+    sum->est_seconds = sum->est_steps * 2 * per_eval;
+    sum->end_time = end;
+    free_ctx(&r);
+    return LSPH_OK;
+  }
+  if (rq->resume) {
+    if ((rc = sph_checkpoint_read(s, &r.k, r.f, e)) || (rc = list_snapshots(&r, e))) {
+      free_ctx(&r);
+      return rc;
+    }
+    if (lsph_file_has(r.f, "/run/series/time") && (rc = sph_series_read(&r.ser, r.f, e))) {
+      free_ctx(&r);
+      return rc;
+    }
+    if ((rc = sph_maxima_read(&r.max, r.f, e))) {
+      free_ctx(&r);
+      return rc;
+    }
+    lsph_file_remove(r.f, "/run/final", e);
+  } else {
+    lsph_file_remove(r.f, "/run", e);
+    if ((rc = lsph_file_make_group(r.f, "/run/snapshots", e))) {
+      free_ctx(&r);
+      return rc;
+    }
+    r.k.next_snapshot = 0.0;
+    r.k.next_series = 0.0;
+    r.k.below_since = -1.0;
+    r.k.last_series_step = -1;
+  }
+  if ((rc = sph_controls_write(r.f, &r.c, e)) ||
+      (rc = lsph_file_append_history(r.f, rq->program ? rq->program : "run", rq->argc,
+                                     rq->argv, e))) {
+    free_ctx(&r);
+    return rc;
+  }
+  const char *out = rq->output;
+  double wall0 = wall_now(), last_progress = wall0, last_ck = wall0;
+  double t_start = s->time;
+  long steps_start = s->steps;
+  const char *status = "completed";
+  for (;;) {
+    rc = lsph_sim_stats_get(s, &st, e);
+    if (rc) break;
+    if (st.kinetic_energy > r.k.peak_ke) r.k.peak_ke = st.kinetic_energy;
+    int due = r.c.series_every > 0 ? s->time >= r.k.next_series : 1;
+    if (s->steps > r.k.last_series_step && due) {
+      if (sph_series_add(&r.ser, &st)) {
+        rc = lsph_fail(e, LSPH_ENOMEM, "run: out of memory for the series");
+        break;
+      }
+      r.k.last_series_step = s->steps;
+      if (r.c.series_every > 0)
+        while (r.k.next_series <= s->time) r.k.next_series += r.c.series_every;
+      if (r.max.on) {
+        lsph_fluid cur = {0};
+        if (lsph_sim_fluid(s, 0, &cur) == 0) sph_maxima_update(&r.max, &cur, r.dp, s->time);
+        lsph_fluid_free(&cur);
+      }
+      if (r.c.snapshot_every > 0 && s->time >= r.k.next_snapshot) {
+        if ((rc = write_snapshot(&r, 0, s->time, 0, e))) break;
+        while (r.k.next_snapshot <= s->time) r.k.next_snapshot += r.c.snapshot_every;
+      }
+    }
+    /* stopping */
+    if (r.c.until_rest) {
+      if (st.kinetic_energy <= r.c.rest_fraction * r.k.peak_ke) {
+        if (r.k.below_since < 0) r.k.below_since = s->time;
+        if (s->time - r.k.below_since >= r.c.rest_time) {
+          status = "rest";
+          break;
+        }
+      } else
+        r.k.below_since = -1.0;
+      if (s->time >= r.c.max_time) {
+        status = "max-time";
+        break;
+      }
+    } else if (s->time >= r.c.end_time)
+      break;
+    double now = wall_now();
+    int stop = rq->stop && *rq->stop;
+    if (stop || (rq->checkpoint && rq->checkpoint_every > 0 && now - last_ck >= rq->checkpoint_every)) {
+      const char *ck = rq->checkpoint ? rq->checkpoint : (strcmp(out, "-") ? out : NULL);
+      if (ck) {
+        if ((rc = write_run(&r, "checkpoint", 0, e)) || (rc = lsph_file_save(r.f, ck, e))) break;
+      }
+      last_ck = now;
+      if (stop) {
+        rc = lsph_fail(e, LSPH_EINTR, "interrupted at step %ld, t = %.6g s%s%s%s", s->steps,
+                       s->time, ck ? "; continue with --resume " : "", ck ? ck : "",
+                       ck ? "" : " (no checkpoint: output is stdout)");
+        free_ctx(&r);
+        return rc;
+      }
+    }
+    if (now - last_progress > 0.5) {
+      last_progress = now;
+      double rate = (s->steps - steps_start) / (now - wall0);
+      double frac = end > 0 ? s->time / end : 0;
+      double eta = (now - wall0) * (end - s->time) / (s->time - t_start > 0 ? s->time - t_start : 1e-300);
+      char eb[32], text[160];
+      format_eta(eta, eb, sizeof eb);
+      snprintf(text, sizeof text, "t = %.4g s, %.0f steps/s, ETA %s", s->time, rate, eb);
+      if (lsph_progress(lg, frac > 1 ? 1 : frac, text)) {
+        rc = lsph_fail(e, LSPH_EINTR, "interrupted at step %ld, t = %.6g s", s->steps, s->time);
+        break;
+      }
+    }
+    rc = lsph_sim_step(s, e);
+    if (rc) break;
+  }
+  sum->steps = s->steps;
+  sum->end_time = s->time;
+  if (rc == LSPH_EDATA && !strncmp(e->msg, "blow-up", 7)) {
+    /* keep the last good state as the last snapshot, and the series */
+    lsph_error e2 = {0};
+    char msg[sizeof e->msg];
+    snprintf(msg, sizeof msg, "%s", e->msg);
+    snprintf(sum->status, sizeof sum->status, "%s", msg);
+    double tg = s->have_good ? s->good_time : s->time;
+    int wrc = write_snapshot(&r, 1, tg, 1, &e2);
+    if (!wrc) wrc = write_run(&r, msg, 0, &e2);
+    if (!wrc) wrc = save(&r, out, &e2);
+    if (wrc)
+      lsph_fail(e, LSPH_EDATA, "%s: %s (and the output could not be written: %s)", name, msg, e2.msg);
+    else
+      lsph_fail(e, LSPH_EDATA, "%s: %s; last good state (t = %.6g s) kept in %s", name, msg, tg,
+                strcmp(out, "-") ? out : "stdout");
+    free_ctx(&r);
+    return LSPH_EDATA;
+  }
+  if (rc) {
+    free_ctx(&r);
+    return rc;
+  }
+  snprintf(sum->status, sizeof sum->status, "%s", status);
+  lsph_logf(lg, LSPH_LOG_INFO, "%s after %ld steps at t = %.6g s (%.1f s wall)", status, s->steps,
+            s->time, wall_now() - wall0);
+  if ((rc = write_run(&r, status, 1, e)) || (rc = save(&r, out, e))) {
+    free_ctx(&r);
+    return rc;
+  }
+  free_ctx(&r);
+  return LSPH_OK;
+}

@@ -1,0 +1,67 @@
+/* Conservation: a free cloud without gravity or walls, given a random
+ * velocity field, in 2D and 3D with each rheology: the total mass is exact
+ * and the linear momentum stays at its initial value to round-off. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "lsph/box.h"
+#include "lsph/solver.h"
+#include "test_util.h"
+
+static double rnd(unsigned *s) {
+  *s = *s * 1103515245u + 12345u;
+  return ((*s >> 8) & 0xffffff) / (double)0x1000000 - 0.5;
+}
+
+static void run(int dim, int rheology, int kernel) {
+  const double dp = 0.05, rho0 = 1000;
+  lsph_error e = {0};
+  lsph_fluid f = {0};
+  lsph_materials mat = {0};
+  lsph_material m = {"mud", rho0, 2.0, 50.0, 25.0};
+  lsph_materials_add(&mat, &m);
+  double lo[3] = {0, 0, 0}, size[3] = {0.6, 0.4, 0.5};
+  lsph_box_fluid(&f, dim, dp, lo, size, 0, rho0, 0.0, 0, &e);
+  unsigned seed = 7;
+  for (size_t i = 0; i < f.n; i++) {
+    f.vx[i] = rnd(&seed);
+    f.vy[i] = dim == 3 ? rnd(&seed) : 0;
+    f.vz[i] = rnd(&seed);
+    f.x[i] += 0.2 * dp * rnd(&seed);
+    f.z[i] += 0.2 * dp * rnd(&seed);
+    f.p[i] = 100.0 * (1 + rnd(&seed));
+  }
+  lsph_solver_controls c;
+  lsph_solver_defaults(&c);
+  c.gravity = 0;
+  c.c0 = 20;
+  c.rheology = rheology;
+  c.kernel = kernel;
+  lsph_sim *s = NULL;
+  CHECK(lsph_sim_create(dim, dp, NULL, &f, &mat, &c, &s, &e) == 0, "create: %s", e.msg);
+  if (!s) return;
+  lsph_sim_stats a, b;
+  lsph_sim_stats_get(s, &a, &e);
+  for (int k = 0; k < 60; k++) CHECK(lsph_sim_step(s, &e) == 0, "step: %s", e.msg);
+  lsph_sim_stats_get(s, &b, &e);
+  double pscale = a.mass * 0.5; /* the momentum scale: mass times a typical speed */
+  printf("dim %d rheology %d kernel %d: %ld steps to t = %g, momentum (%g %g %g) -> (%g %g %g)\n",
+         dim, rheology, kernel, b.steps, b.time, a.momentum[0], a.momentum[1], a.momentum[2],
+         b.momentum[0], b.momentum[1], b.momentum[2]);
+  CHECK(b.mass == a.mass, "mass %.17g vs %.17g", b.mass, a.mass);
+  for (int d = 0; d < 3; d++)
+    CHECK(fabs(b.momentum[d] - a.momentum[d]) < 1e-12 * pscale * b.steps,
+          "momentum %d: %.17g vs %.17g", d, b.momentum[d], a.momentum[d]);
+  CHECK(b.kinetic_energy < a.kinetic_energy, "viscous cloud loses energy");
+  lsph_sim_free(s);
+  lsph_fluid_free(&f);
+  lsph_materials_free(&mat);
+}
+
+int main(void) {
+  run(2, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC);
+  run(2, LSPH_RHEO_NEWTONIAN, LSPH_KERNEL_WENDLAND);
+  run(3, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC);
+  run(3, LSPH_RHEO_BINGHAM, LSPH_KERNEL_WENDLAND);
+  return test_summary("solver_conservation");
+}

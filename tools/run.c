@@ -1,0 +1,245 @@
+/* lsph-run: the SPH solver stage. Reads a seeded file, runs it, writes the
+ * same file plus /run (docs/solver.md). */
+#include <getopt.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lsph/solver.h"
+#include "tool_common.h"
+
+static volatile sig_atomic_t stop_flag = 0;
+static void on_signal(int sig) {
+  (void)sig;
+  stop_flag = 1;
+}
+
+static void help(void) {
+  printf(
+      "Usage: lsph-run [IN] [-o OUT] (--time S | --until-rest) [options]\n"
+      "Run the SPH landslide solver on a seeded file (from lsph-seed) and write the\n"
+      "same file with /run added: controls, time series, snapshots, final state and,\n"
+      "on a DEM, per-cell maxima. IN and OUT are files or '-' (stdin/stdout, the\n"
+      "defaults when not a terminal). A file OUT gets an XDMF sidecar OUT.xmf.\n"
+      "\n"
+      "Stopping and output:\n"
+      "  --time S             simulate S seconds\n"
+      "  --until-rest         stop when the kinetic energy has stayed below\n"
+      "                       --rest-fraction of its peak for --rest-time seconds\n"
+      "  --rest-fraction F    (default 0.01)\n"
+      "  --rest-time S        (default 2)\n"
+      "  --max-time S         hard cap on simulated time with --until-rest (600)\n"
+      "  --snapshot-every S   write a snapshot every S simulated seconds (none)\n"
+      "  --series-every S     record the time series every S seconds (every step)\n"
+      "  -o, --output OUT     the run file\n"
+      "  --checkpoint FILE    where checkpoints go (default OUT.ckpt for a file OUT);\n"
+      "                       one is also written on SIGINT/SIGTERM\n"
+      "  --checkpoint-every S wall-clock seconds between checkpoints (600; 0 none)\n"
+      "  --resume FILE        continue a checkpoint or run file (IN not needed;\n"
+      "                       physics controls come from FILE)\n"
+      "  -j, --threads N      OpenMP threads (default: all)\n"
+      "  --dry-run            print particle counts, memory and an estimated wall\n"
+      "                       time, and exit\n"
+      "  -q, --quiet          no info messages\n"
+      "\n"
+      "Physics (defaults are the paper's):\n"
+      "  --kernel cubic|wendland  smoothing kernel (cubic)\n"
+      "  --h-factor F         h = F * dp (1.3 cubic, 1.5 wendland)\n"
+      "  --rheology cross|bingham|newtonian  (cross; newtonian uses mu_B)\n"
+      "  --mu0-ratio R        Cross model mu0 / mu_B (1000)\n"
+      "  --shear-floor G      1/s, shear-rate floor of plain Bingham (1e-9)\n"
+      "  --free-slip          every boundary free slip (no wall shear)\n"
+      "  --cfl F              CFL factor of eq 28 (0.25)\n"
+      "  --viscous-factor F   viscous factor of eq 28 (0.125)\n"
+      "  --force-factor F     force factor of eq 28 (0.25)\n"
+      "  --c0 M_S             speed of sound (default 10 sqrt(g h_max))\n"
+      "  --c0-beta B          the 10 above\n"
+      "  --h-max M            height for c0 (default: the larger of the mass's\n"
+      "                       thickness and its fall height to the lowest terrain)\n"
+      "  --alpha A            artificial viscosity alpha (0.1)\n"
+      "  --beta B             artificial viscosity beta (0.01)\n"
+      "  --delta none|plain|marrone  delta-SPH density diffusion (marrone)\n"
+      "  --delta-xi X         delta-SPH coefficient (0.1)\n"
+      "  --gravity G          m/s^2 along -z (9.81)\n"
+      "  --density-band F     blow-up when |rho/rho0 - 1| > F (0.3)\n"
+      "  --help, --version\n"
+      "\n"
+      "Exit status: 0 done, 1 data or run-time error (blow-up: the last good state\n"
+      "is kept in OUT), 2 usage error.\n"
+      "\n"
+      "Example:\n"
+      "  lsph-dem2bnd dem.tif -s 7.5 | lsph-seed --release src.geojson --thickness 25 \\\n"
+      "    --material shuicheng.toml | lsph-run --until-rest -o run.h5 && lsph-post run.h5\n");
+}
+
+enum {
+  O_TIME = 256, O_REST, O_REST_FRAC, O_REST_TIME, O_MAX_TIME, O_SNAP, O_SERIES, O_CKPT,
+  O_CKPT_EVERY, O_RESUME, O_DRY, O_KERNEL, O_HF, O_RHEO, O_MU0, O_FLOOR, O_FREE, O_CFL,
+  O_VISC, O_FORCE, O_C0, O_C0B, O_HMAX, O_ALPHA, O_BETA, O_DELTA, O_XI, O_GRAV, O_BAND,
+  O_HELP, O_VERSION
+};
+
+int main(int argc, char **argv) {
+  tool_init("run");
+  lsph_solver_controls c;
+  lsph_solver_defaults(&c);
+  lsph_run_request rq;
+  memset(&rq, 0, sizeof rq);
+  rq.checkpoint_every = 600;
+  const char *out = NULL;
+  int have_time = 0, quiet = 0, physics = 0, ck_given = 0;
+  static const struct option opts[] = {
+      {"output", required_argument, 0, 'o'}, {"threads", required_argument, 0, 'j'},
+      {"quiet", no_argument, 0, 'q'}, {"time", required_argument, 0, O_TIME},
+      {"until-rest", no_argument, 0, O_REST}, {"rest-fraction", required_argument, 0, O_REST_FRAC},
+      {"rest-time", required_argument, 0, O_REST_TIME}, {"max-time", required_argument, 0, O_MAX_TIME},
+      {"snapshot-every", required_argument, 0, O_SNAP}, {"series-every", required_argument, 0, O_SERIES},
+      {"checkpoint", required_argument, 0, O_CKPT}, {"checkpoint-every", required_argument, 0, O_CKPT_EVERY},
+      {"resume", required_argument, 0, O_RESUME}, {"dry-run", no_argument, 0, O_DRY},
+      {"kernel", required_argument, 0, O_KERNEL}, {"h-factor", required_argument, 0, O_HF},
+      {"rheology", required_argument, 0, O_RHEO}, {"mu0-ratio", required_argument, 0, O_MU0},
+      {"shear-floor", required_argument, 0, O_FLOOR}, {"free-slip", no_argument, 0, O_FREE},
+      {"cfl", required_argument, 0, O_CFL}, {"viscous-factor", required_argument, 0, O_VISC},
+      {"force-factor", required_argument, 0, O_FORCE}, {"c0", required_argument, 0, O_C0},
+      {"c0-beta", required_argument, 0, O_C0B}, {"h-max", required_argument, 0, O_HMAX},
+      {"alpha", required_argument, 0, O_ALPHA}, {"beta", required_argument, 0, O_BETA},
+      {"delta", required_argument, 0, O_DELTA}, {"delta-xi", required_argument, 0, O_XI},
+      {"gravity", required_argument, 0, O_GRAV}, {"density-band", required_argument, 0, O_BAND},
+      {"help", no_argument, 0, O_HELP}, {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0}};
+  int ch;
+  opterr = 0;
+  while ((ch = getopt_long(argc, argv, "o:j:q", opts, NULL)) != -1) {
+    const char *on = optind > 1 ? argv[optind - 1] : "option";
+    if (ch >= O_KERNEL && ch <= O_BAND) physics = 1;
+    switch (ch) {
+      case 'o': out = optarg; break;
+      case 'j': rq.threads = (int)tool_parse_long("--threads", optarg);
+        if (rq.threads < 1) tool_usage_error("--threads: must be at least 1");
+        break;
+      case 'q': quiet = 1; break;
+      case O_TIME: c.end_time = tool_parse_double("--time", optarg); have_time = 1;
+        if (!(c.end_time > 0)) tool_usage_error("--time: must be positive");
+        break;
+      case O_REST: c.until_rest = 1; break;
+      case O_REST_FRAC: c.rest_fraction = tool_parse_double("--rest-fraction", optarg); break;
+      case O_REST_TIME: c.rest_time = tool_parse_double("--rest-time", optarg); break;
+      case O_MAX_TIME: c.max_time = tool_parse_double("--max-time", optarg);
+        if (!(c.max_time > 0)) tool_usage_error("--max-time: must be positive");
+        break;
+      case O_SNAP: c.snapshot_every = tool_parse_double("--snapshot-every", optarg);
+        if (c.snapshot_every < 0) tool_usage_error("--snapshot-every: must not be negative");
+        break;
+      case O_SERIES: c.series_every = tool_parse_double("--series-every", optarg); break;
+      case O_CKPT: rq.checkpoint = optarg; ck_given = 1; break;
+      case O_CKPT_EVERY: rq.checkpoint_every = tool_parse_double("--checkpoint-every", optarg); break;
+      case O_RESUME: rq.resume = optarg; break;
+      case O_DRY: rq.dry_run = 1; break;
+      case O_KERNEL:
+        if (!strcmp(optarg, "cubic")) c.kernel = LSPH_KERNEL_CUBIC;
+        else if (!strcmp(optarg, "wendland")) c.kernel = LSPH_KERNEL_WENDLAND;
+        else tool_usage_error("--kernel: '%s' is not cubic or wendland", optarg);
+        break;
+      case O_HF: c.h_factor = tool_parse_double("--h-factor", optarg);
+        if (!(c.h_factor >= 0.8 && c.h_factor <= 3)) tool_usage_error("--h-factor: must be in [0.8, 3]");
+        break;
+      case O_RHEO:
+        if (!strcmp(optarg, "cross")) c.rheology = LSPH_RHEO_CROSS;
+        else if (!strcmp(optarg, "bingham")) c.rheology = LSPH_RHEO_BINGHAM;
+        else if (!strcmp(optarg, "newtonian")) c.rheology = LSPH_RHEO_NEWTONIAN;
+        else tool_usage_error("--rheology: '%s' is not cross, bingham or newtonian", optarg);
+        break;
+      case O_MU0: c.mu0_ratio = tool_parse_double("--mu0-ratio", optarg);
+        if (!(c.mu0_ratio >= 1)) tool_usage_error("--mu0-ratio: must be at least 1");
+        break;
+      case O_FLOOR: c.shear_floor = tool_parse_double("--shear-floor", optarg);
+        if (!(c.shear_floor > 0)) tool_usage_error("--shear-floor: must be positive");
+        break;
+      case O_FREE: c.free_slip = 1; break;
+      case O_CFL: c.cfl = tool_parse_double("--cfl", optarg);
+        if (!(c.cfl > 0)) tool_usage_error("--cfl: must be positive");
+        break;
+      case O_VISC: c.viscous_factor = tool_parse_double("--viscous-factor", optarg);
+        if (!(c.viscous_factor > 0)) tool_usage_error("--viscous-factor: must be positive");
+        break;
+      case O_FORCE: c.force_factor = tool_parse_double("--force-factor", optarg);
+        if (!(c.force_factor > 0)) tool_usage_error("--force-factor: must be positive");
+        break;
+      case O_C0: c.c0 = tool_parse_double("--c0", optarg);
+        if (!(c.c0 > 0)) tool_usage_error("--c0: must be positive");
+        break;
+      case O_C0B: c.c0_beta = tool_parse_double("--c0-beta", optarg);
+        if (!(c.c0_beta > 0)) tool_usage_error("--c0-beta: must be positive");
+        break;
+      case O_HMAX: c.h_max = tool_parse_double("--h-max", optarg);
+        if (!(c.h_max > 0)) tool_usage_error("--h-max: must be positive");
+        break;
+      case O_ALPHA: c.alpha_pi = tool_parse_double("--alpha", optarg); break;
+      case O_BETA: c.beta_pi = tool_parse_double("--beta", optarg); break;
+      case O_DELTA:
+        if (!strcmp(optarg, "none")) c.delta_form = LSPH_DELTA_NONE;
+        else if (!strcmp(optarg, "plain")) c.delta_form = LSPH_DELTA_PLAIN;
+        else if (!strcmp(optarg, "marrone")) c.delta_form = LSPH_DELTA_MARRONE;
+        else tool_usage_error("--delta: '%s' is not none, plain or marrone", optarg);
+        break;
+      case O_XI: c.delta_xi = tool_parse_double("--delta-xi", optarg); break;
+      case O_GRAV: c.gravity = tool_parse_double("--gravity", optarg); break;
+      case O_BAND: c.density_band = tool_parse_double("--density-band", optarg);
+        if (!(c.density_band > 0)) tool_usage_error("--density-band: must be positive");
+        break;
+      case O_HELP: help(); return 0;
+      case O_VERSION: tool_print_version(); return 0;
+      default:
+        if (optopt && optopt < 256) tool_usage_error("unknown option '-%c'", optopt);
+        tool_usage_error("unknown or incomplete option '%s'", on);
+    }
+  }
+  if (have_time && c.until_rest) tool_usage_error("give --time or --until-rest, not both");
+  if (!have_time && !c.until_rest) tool_usage_error("give --time S or --until-rest");
+  if (rq.resume && physics)
+    tool_usage_error("--resume: the physics controls come from %s; drop the physics options", rq.resume);
+  const char *in = NULL;
+  if (optind < argc) in = argv[optind++];
+  if (optind < argc) tool_usage_error("unexpected argument '%s'", argv[optind]);
+  if (rq.resume && in) tool_usage_error("give IN or --resume FILE, not both");
+  if (!rq.resume) in = tool_input(in);
+  if (!rq.dry_run) {
+    out = tool_output(out);
+    if (!rq.resume) tool_refuse_same_file(in, out);
+  }
+  char ckbuf[4096];
+  if (!ck_given && out && strcmp(out, "-")) {
+    snprintf(ckbuf, sizeof ckbuf, "%s.ckpt", out);
+    rq.checkpoint = ckbuf;
+  }
+  rq.input = in;
+  rq.output = out ? out : "-";
+  rq.stop = &stop_flag;
+  rq.argc = argc;
+  rq.argv = argv;
+  rq.program = "lsph-run";
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  lsph_log lg = tool_log(quiet);
+  lsph_run_summary sum;
+  lsph_error e = {0};
+  int rc = lsph_run_file(&rq, &c, &lg, &sum, &e);
+  tool_progress_done();
+  if (rc == LSPH_OK && rq.dry_run) {
+    printf("fluid particles:    %zu\n", sum.fluid);
+    printf("boundary particles: %zu (%zu near the fluid at the start)\n", sum.boundary,
+           sum.active_boundary);
+    printf("smoothing length:   %.4g m\n", sum.h);
+    printf("speed of sound:     %.4g m/s (h_max %.4g m)\n", sum.c0, sum.h_max);
+    printf("first time step:    %.4g s\n", sum.dt0);
+    printf("memory:             %.1f MiB\n", sum.memory_bytes / 1048576.0);
+    printf("estimated steps:    %.0f to t = %g s%s\n", sum.est_steps, sum.end_time,
+           c.until_rest ? " (the --max-time cap)" : "");
+    printf("estimated wall:     %.0f s (at the first step's time step and cost)\n",
+           sum.est_seconds);
+  }
+  return tool_report(rc, &e);
+}
