@@ -20,6 +20,7 @@ unit_tests = {
   'solver_conservation': 'unit/test_solver_conservation.c',
   'solver_hydrostatic': 'unit/test_solver_hydrostatic.c',
   'solver_dambreak': 'unit/test_solver_dambreak.c',
+  'solver_incline': 'unit/test_solver_incline.c',
   'seed_volume': 'unit/test_seed_volume.c',
   'seed_mesh': 'unit/test_seed_mesh.c',
   'seed_material': 'unit/test_seed_material.c',
@@ -38,6 +39,7 @@ cli_tests = {
   'cli_dem2bnd': 'cli/dem2bnd.sh',
   'seed': 'cli/seed.sh',
   'post': 'cli/post.sh',
+  'run': 'cli/run.sh',
 }
 foreach name, script : cli_tests
   test(name, bash, args: [files(script)], env: test_env, suite: 'cli',

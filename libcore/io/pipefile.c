@@ -603,14 +603,14 @@ int lsph_file_append_history(lsph_file *f, const char *program, int argc,
                              char *const argv[], lsph_error *e) {
   char *old = lsph_file_history(f);
   size_t len = strlen(old) + strlen(program) + strlen(lsph_version()) + 8;
-  for (int i = 0; i < argc; i++) len += 3 * strlen(argv[i]) + 3;
+  for (int i = 1; i < argc; i++) len += 4 * strlen(argv[i]) + 3;
   char *h = malloc(len);
   if (!h) {
     free(old);
     return lsph_fail(e, LSPH_ENOMEM, "out of memory");
   }
   char *p = h + sprintf(h, "%s%s%s %s", old, old[0] ? "\n" : "", program, lsph_version());
-  for (int i = 0; i < argc; i++) {
+  for (int i = 1; i < argc; i++) { /* argv[0] is the program's path */
     const char *a = argv[i];
     int plain = a[0] && strcspn(a, " \t\n'\"\\$`*?;&|<>()") == strlen(a);
     if (plain) {

@@ -255,7 +255,8 @@ static void column_advance(const metric_surface *m, const frame *f, double u,
     frame_xy(f, u, vn, &x, &y);
     double zn = surface_z(m, x, y);
     double dv = vn - col->v;
-    double ds = hypot(dv, zn - col->z);
+    double dzc = zn - col->z;
+    double ds = sqrt(dv * dv + dzc * dzc);
     if (col->arc + ds >= target && ds > 0.0) {
       double t = (target - col->arc) / ds;
       *vr = col->v + t * dv;

@@ -54,8 +54,8 @@ static lsph_file *build(const lsph_boundary *b, const lsph_fluid *fl,
   CHECK(lsph_file_write_grid(f, "/terrain/elevation", &g, "m", "DEM", &e) == 0, "grid: %s",
         e.msg);
   lsph_grid_free(&g);
-  char *argv[] = {"-s", "0.5", "my dem.tif"};
-  CHECK(lsph_file_append_history(f, "dem2bnd", 3, argv, &e) == 0, "history: %s", e.msg);
+  char *argv[] = {"/usr/bin/lsph-dem2bnd", "-s", "0.5", "my dem.tif"};
+  CHECK(lsph_file_append_history(f, "dem2bnd", 4, argv, &e) == 0, "history: %s", e.msg);
   CHECK(lsph_file_append_history(f, "seed", 0, argv, &e) == 0, "history: %s", e.msg);
   return f;
 }
@@ -178,7 +178,8 @@ int main(void) {
     CHECK(units && !strcmp(units, "Pa"), "units on every dataset");
     free(units);
     char *h = lsph_file_history(r);
-    CHECK(strstr(h, "dem2bnd ") == h && strstr(h, "'my dem.tif'") && strstr(h, "\nseed "),
+    CHECK(!strncmp(h, "dem2bnd ", 8) && strstr(h, " -s 0.5 'my dem.tif'") && !strstr(h, "/usr/bin") &&
+              strstr(h, "\nseed "),
           "history: %s", h);
     free(h);
     CHECK(lsph_file_require(r, "/run", "a run file", &e) == LSPH_EDATA &&

@@ -54,7 +54,8 @@ const char *lsph_file_name(const lsph_file *f);
 int64_t lsph_file_hid(const lsph_file *f);
 
 int lsph_file_get_meta(lsph_file *f, lsph_meta *m, lsph_error *e);
-/* Appends "program version argv..." as one line of the root `history`. */
+/* Appends "program version args..." as one line of the root `history`;
+ * argc/argv as main received them (argv[0], the program's path, is left out). */
 int lsph_file_append_history(lsph_file *f, const char *program, int argc,
                              char *const argv[], lsph_error *e);
 /* The history, one line per stage, malloc'd ("" when none). */

@@ -1,0 +1,70 @@
+#!/bin/bash
+# lsph-run: --help, --version, usage errors, a boundary-only file refused, a
+# blow-up stopped with exit 1 and the last good state kept, a resumed run
+# identical to an uninterrupted one (1 thread), dry run, pipes, XDMF.
+set -u
+RUN="$LSPH_BUILD/tools/lsph-run"
+CASE="$LSPH_BUILD/tools/lsph-case"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+
+"$RUN" --help >"$T/help" 2>&1; rc=$?
+check "--help exits 0" "[ $rc -eq 0 ]"
+check "--help names every stopping option" "grep -q -- '--until-rest' '$T/help' && grep -q -- '--resume' '$T/help' && grep -q -- '--dry-run' '$T/help' && grep -q 'Example' '$T/help'"
+"$RUN" --version >"$T/ver" 2>&1; rc=$?
+check "--version exits 0" "[ $rc -eq 0 ] && grep -q lsph-run '$T/ver'"
+"$RUN" --bogus </dev/null >/dev/null 2>"$T/err"; rc=$?
+check "bad option exits 2" "[ $rc -eq 2 ] && grep -q '^run: ' '$T/err'"
+"$CASE" tank --dp 0.1 -o "$T/tank.h5" || fail=1
+"$RUN" "$T/tank.h5" -o "$T/x.h5" 2>"$T/err"; rc=$?
+check "no --time nor --until-rest exits 2" "[ $rc -eq 2 ]"
+"$RUN" "$T/tank.h5" --time 1 --cfl -1 -o "$T/x.h5" 2>"$T/err"; rc=$?
+check "negative --cfl exits 2" "[ $rc -eq 2 ]"
+
+"$CASE" tank --no-fluid --dp 0.1 -o "$T/bnd.h5" || fail=1
+"$RUN" "$T/bnd.h5" --time 0.1 -o "$T/out.h5" 2>"$T/err"; rc=$?
+check "boundary-only file refused with exit 1" "[ $rc -eq 1 ] && [ ! -e '$T/out.h5' ]"
+check "one clear line naming the input and /fluid" "[ \$(wc -l <'$T/err') -eq 1 ] && grep -q 'bnd.h5' '$T/err' && grep -q '/fluid' '$T/err'"
+cat "$T/err"
+
+# dry run: counts, memory, estimate; nothing written
+"$RUN" "$T/tank.h5" --time 1 --dry-run >"$T/dry" 2>&1; rc=$?
+check "dry run exits 0 and reports" "[ $rc -eq 0 ] && grep -q 'fluid particles' '$T/dry' && grep -q 'memory' '$T/dry' && grep -q 'estimated wall' '$T/dry'"
+
+# a run through pipes, with snapshots and the XDMF sidecar for files
+"$CASE" dam-break --column 0.2 --dp 0.02 -o "$T/db.h5" || fail=1
+"$CASE" dam-break --column 0.2 --dp 0.02 | OMP_NUM_THREADS=2 "$RUN" --time 0.05 -q >"$T/pipe.h5"; rc=$?
+check "run through a pipe" "[ $rc -eq 0 ] && h5ls '$T/pipe.h5/run/final' >/dev/null 2>&1"
+OMP_NUM_THREADS=2 "$RUN" "$T/db.h5" --time 0.1 --snapshot-every 0.05 -q -o "$T/db_run.h5"; rc=$?
+check "file run with snapshots" "[ $rc -eq 0 ] && h5ls '$T/db_run.h5/run/snapshots' | grep -c Group | grep -q 3"
+check "XDMF sidecar" "grep -q 'db_run.h5:/run/snapshots/000000/position' '$T/db_run.h5.xmf'"
+check "series recorded" "h5ls '$T/db_run.h5/run/series' | grep -q front_position"
+
+# restart equals uninterrupted (1 thread: identical bytes of the state)
+OMP_NUM_THREADS=1 "$RUN" "$T/db.h5" --time 0.12 -j 1 -q -o "$T/full.h5" || fail=1
+OMP_NUM_THREADS=1 "$RUN" "$T/db.h5" --time 0.05 -j 1 -q -o "$T/half.h5" || fail=1
+OMP_NUM_THREADS=1 "$RUN" --resume "$T/half.h5" --time 0.12 -j 1 -q -o "$T/resumed.h5"; rc=$?
+check "resume exits 0" "[ $rc -eq 0 ]"
+for d in position velocity density; do
+  h5dump -d /run/final/$d -y -w 0 "$T/full.h5" | grep -v HDF5 >"$T/a_$d"
+  h5dump -d /run/final/$d -y -w 0 "$T/resumed.h5" | grep -v HDF5 >"$T/b_$d"
+  check "resumed /run/final/$d identical" "cmp -s '$T/a_$d' '$T/b_$d'"
+done
+h5dump -d /run/series/kinetic_energy -y -w 0 "$T/full.h5" | grep -v HDF5 >"$T/a_ke"
+h5dump -d /run/series/kinetic_energy -y -w 0 "$T/resumed.h5" | grep -v HDF5 >"$T/b_ke"
+check "resumed series identical" "cmp -s '$T/a_ke' '$T/b_ke'"
+check "physics options refused with --resume" "! '$RUN' --resume '$T/half.h5' --time 1 --cfl 0.1 -o '$T/r2.h5' 2>/dev/null"
+
+# an unstable time step (eq 28 factors of 5; --cfl 5 alone is capped by the
+# force limit and stays stable): stopped with the blow-up line and exit 1; the last
+# good state is kept as the last snapshot
+OMP_NUM_THREADS=2 "$RUN" "$T/db.h5" --time 0.5 --cfl 5 --force-factor 5 -q -o "$T/blow.h5" 2>"$T/err"; rc=$?
+cat "$T/err"
+check "--cfl 5 --force-factor 5 exits 1" "[ $rc -eq 1 ]"
+check "blow-up line names step, time and particle" "grep -q 'blow-up at step [0-9]*, t = .* fluid particle [0-9]' '$T/err' && [ \$(wc -l <'$T/err') -eq 1 ]"
+check "no final state written" "! h5ls '$T/blow.h5/run/final' >/dev/null 2>&1"
+check "last good snapshot kept" "h5dump -a /run/snapshots/000000/last_good '$T/blow.h5' >/dev/null 2>&1"
+check "status records the guard" "h5dump -a /run/status '$T/blow.h5' | grep -q blow-up"
+exit $fail
