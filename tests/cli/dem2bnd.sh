@@ -57,7 +57,7 @@ out=$("$B" --version); rc=$?
 (cd "$T" && "$B" plane.tif -s 5 -q -o same.h5) # the same command again
 cmp -s "$T/same.h5" "$T/disk.h5" && pass "same input, same bytes" || fail "not reproducible"
 # content of the piped file equals the file on disk but for the history line
-strip() { h5dump "$1" | grep -v -e '^HDF5 "' -e 'lsph-dem2bnd' -e 'STRSIZE'; }
+strip() { h5dump "$1" | grep -v -e '^HDF5 "' -e 'dem2bnd [0-9]' -e 'STRSIZE'; }
 [ $rc -eq 0 ] && [ -s "$T/pipe.h5" ] && diff <(strip "$T/disk.h5") <(strip "$T/pipe.h5") >/dev/null \
   && pass "pipe carries the same file" || fail "pipe differs (rc $rc)"
 "$B" "$T/plane.tif" -s 5 -q - < /dev/null > /dev/null 2>"$T/err"; rc=$?
