@@ -60,7 +60,6 @@ static inline double sph_kernel_f(const sph_kernel *k, double r) {
     return -5.0 * s * a * a * a;
   }
   if (q < 1.0) return s * (-2.0 + 1.5 * q);
-  if (q <= 0.0) return 0.0;
   double b = 2.0 - q;
   return -0.5 * s * b * b / q;
 }
