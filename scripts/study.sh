@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The main job: the whole study on the default scene (data/README.md),
-# dem2bnd | seed | run | post, leaving its products in one folder.
+# lsph-dem2bnd | lsph-seed | lsph-run | lsph-post, leaving in one folder the
+# JSON summary, GeoTIFF rasters, the deposit outline, plots and the run file
+# (with its XDMF sidecar for ParaView).
 #
 #   scripts/study.sh [OUTDIR]        (default: out/default)
 set -euo pipefail
@@ -10,11 +12,21 @@ scripts/setup.sh
 . data/scene.env
 out=${1:-out/default}
 bin=${LSPH_BUILD:-build}/tools
+# on a shared laptop, OpenMP threads that spin while waiting slow everything
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 say() { printf 'study: %s\n' "$*" >&2; }
 
 [ -f "$DEM" ] || scripts/default-scene.sh "$DEM"
 mkdir -p "$out"
 
-say "terrain: $DEM at ${SPACING} m in $CRS, window $WINDOW"
-"$bin/lsph-dem2bnd" "$DEM" --t_srs "$CRS" --window "$WINDOW" -s "$SPACING" -o "$out/terrain.h5"
-say "wrote $out/terrain.h5"
+say "terrain: $DEM at $SPACING m in $CRS, window $WINDOW; source: $RELEASE, $THICKNESS m of $MATERIAL"
+"$bin/lsph-dem2bnd" "$DEM" --t_srs "$CRS" --window "$WINDOW" -s "$SPACING" |
+  "$bin/lsph-seed" --release "$RELEASE" --thickness "$THICKNESS" --material "$MATERIAL" |
+  "$bin/lsph-run" --until-rest --max-time 150 --snapshot-every 5 -o "$out/run.h5"
+"$bin/lsph-post" "$out/run.h5" --json --rasters "$out/rasters" --outline "$out/deposit.geojson" \
+  --plots "$out/plots" --series "$out/series.tsv" > "$out/summary.json"
+
+say "summary: $out/summary.json"
+say "rasters (GeoTIFF, $CRS): $out/rasters/; deposit outline (GeoJSON): $out/deposit.geojson"
+say "ParaView: $out/run.h5.xmf"
+say "pictures: $out/plots/deposit.png $out/plots/motion.png $out/plots/energy.png"

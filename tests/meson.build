@@ -36,6 +36,7 @@ endforeach
 
 # CLI tests: name: script (bash). Run after the programs are built.
 cli_tests = {
+  'pipeline': 'cli/pipeline.sh',
   'cli_dem2bnd': 'cli/dem2bnd.sh',
   'seed': 'cli/seed.sh',
   'post': 'cli/post.sh',
@@ -44,4 +45,15 @@ cli_tests = {
 foreach name, script : cli_tests
   test(name, bash, args: [files(script)], env: test_env, suite: 'cli',
     timeout: 600, depends: lsph_tool_targets)
+endforeach
+
+# The bad-input corpus (docs/bad-input.md): a maker of broken pipeline files
+# and one script per program, replaying tests/data/bad/ too.
+lsph_badfile = executable('lsph-badfile', 'fuzz/badfile.c', dependencies: lsph_dep)
+bad_input_tests = {
+  'bad_dem2bnd': 'cli/bad_dem2bnd.sh',
+}
+foreach name, script : bad_input_tests
+  test(name, bash, args: [files(script)], env: test_env, suite: 'cli',
+    timeout: 300, depends: lsph_tool_targets + [lsph_badfile])
 endforeach

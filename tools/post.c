@@ -11,8 +11,8 @@
 static void usage(void) {
   printf(
       "Usage: lsph-post [RUN] [--json] [--at S] [--rasters DIR] [--outline FILE]\n"
-      "                 [--plots DIR] [--observed POLYGON] [--min-thickness M]\n"
-      "                 [--alpha M] [--rest-fraction F] [-q]\n"
+      "                 [--plots DIR] [--series FILE] [--observed POLYGON]\n"
+      "                 [--min-thickness M] [--alpha M] [--rest-fraction F] [-q]\n"
       "\n"
       "Report the run-out, fall height, deposition area and volume, speed and\n"
       "duration of a run file (lsph-run's output) on stdout, as\n"
@@ -43,6 +43,9 @@ static void usage(void) {
       "  --plots DIR         PNG pictures through gnuplot (on PATH): deposit.png,\n"
       "                      motion.png, energy.png, with the TSV tables they plot;\n"
       "                      the scripts come from LSPH_PLOT_SCRIPTS if set\n"
+      "  --series FILE       the time series as a TSV table: time, kinetic energy,\n"
+      "                      max speed, front and rear travel and speed, and the\n"
+      "                      mean speed sqrt(2 KE / M)\n"
       "  --observed POLYGON  an observed deposit (any OGR vector with a CRS,\n"
       "                      reprojected): CSI (IoU on the grid), missed and false\n"
       "                      area, run-out difference\n"
@@ -73,13 +76,14 @@ typedef struct post_args {
 
 static void parse(int argc, char **argv, post_args *a) {
   enum { OPT_JSON = 256, OPT_AT, OPT_RASTERS, OPT_OUTLINE, OPT_PLOTS, OPT_OBSERVED,
-         OPT_MIN_THICKNESS, OPT_ALPHA, OPT_REST };
+         OPT_MIN_THICKNESS, OPT_ALPHA, OPT_REST, OPT_SERIES };
   static const struct option longopts[] = {
       {"json", no_argument, NULL, OPT_JSON},
       {"at", required_argument, NULL, OPT_AT},
       {"rasters", required_argument, NULL, OPT_RASTERS},
       {"outline", required_argument, NULL, OPT_OUTLINE},
       {"plots", required_argument, NULL, OPT_PLOTS},
+      {"series", required_argument, NULL, OPT_SERIES},
       {"observed", required_argument, NULL, OPT_OBSERVED},
       {"min-thickness", required_argument, NULL, OPT_MIN_THICKNESS},
       {"alpha", required_argument, NULL, OPT_ALPHA},
@@ -101,6 +105,7 @@ static void parse(int argc, char **argv, post_args *a) {
       case OPT_RASTERS: a->opt.rasters_dir = optarg; break;
       case OPT_OUTLINE: a->opt.outline_path = optarg; break;
       case OPT_PLOTS: a->opt.plots_dir = optarg; break;
+      case OPT_SERIES: a->opt.series_path = optarg; break;
       case OPT_OBSERVED: a->opt.observed_path = optarg; break;
       case OPT_MIN_THICKNESS:
         a->opt.min_thickness = tool_parse_double("--min-thickness", optarg);

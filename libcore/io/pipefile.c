@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <hdf5.h>
 #include <libgen.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -179,7 +180,9 @@ char *lsph_file_get_attr_str(lsph_file *f, const char *path, const char *name,
     H5Tclose(mt);
   } else {
     size_t sz = H5Tget_size(t);
-    out = calloc(sz + 1, 1);
+    hsize_t cap = 0;
+    H5Fget_filesize(f->fid, &cap);
+    out = sz <= cap ? calloc(sz + 1, 1) : NULL;
     hid_t mt = H5Tcopy(H5T_C_S1);
     H5Tset_size(mt, sz);
     if (out && H5Aread(a, mt, out) < 0) {
@@ -293,6 +296,41 @@ static size_t type_size(enum lsph_type t) {
   return 8;
 }
 
+/* Bytes of the whole file image: no object in it can hold more. */
+static hsize_t image_size(lsph_file *f) {
+  hsize_t sz = 0;
+  if (H5Fget_filesize(f->fid, &sz) < 0) sz = 0;
+  return sz;
+}
+
+/* The element count of a dataset of rank r with dims hd, refused (with a
+ * message) when it overflows or when the file cannot hold that many values:
+ * a corrupt or hostile header must not make a reader allocate without bound. */
+static int dataset_count(lsph_file *f, hid_t d, const char *path, int r,
+                         const hsize_t *hd, size_t *count, lsph_error *e) {
+  hid_t ft = H5Dget_type(d);
+  size_t esz = ft >= 0 ? H5Tget_size(ft) : 0;
+  if (ft >= 0) H5Tclose(ft);
+  if (esz == 0) return lsph_fail(e, LSPH_EDATA, "%s: dataset %s has no valid type", f->name, path);
+  hsize_t c = 1;
+  for (int i = 0; i < r; i++) {
+    if (hd[i] && c > (hsize_t)SIZE_MAX / 8 / esz / hd[i])
+      return lsph_fail(e, LSPH_EDATA, "%s: dataset %s is impossibly large (corrupt file)",
+                       f->name, path);
+    c *= hd[i];
+  }
+  if (c) {
+    hsize_t stored = H5Dget_storage_size(d), need = c * esz, have = image_size(f);
+    if (stored < need || need > have)
+      return lsph_fail(e, LSPH_EDATA,
+                       "%s: dataset %s declares %llu values but the file holds only part "
+                       "of them (truncated or corrupt)",
+                       f->name, path, (unsigned long long)c);
+  }
+  *count = (size_t)c;
+  return LSPH_OK;
+}
+
 /* Create (replacing any old one) a dataset of file type ftype. */
 static hid_t create_dataset(lsph_file *f, const char *path, hid_t ftype, int rank,
                             const size_t *dims, lsph_error *e) {
@@ -347,13 +385,12 @@ int lsph_file_read_array(lsph_file *f, const char *path, enum lsph_type t, int r
                    r, rank);
   } else {
     H5Sget_simple_extent_dims(space, hd, NULL);
-    size_t count = 1;
-    for (int i = 0; i < rank; i++) {
-      dims[i] = (size_t)hd[i];
-      count *= dims[i];
-    }
-    *data = malloc((count ? count : 1) * type_size(t));
-    if (!*data)
+    size_t count = 0;
+    for (int i = 0; i < rank; i++) dims[i] = (size_t)hd[i];
+    st = dataset_count(f, d, path, rank, hd, &count, e);
+    if (!st) *data = malloc((count ? count : 1) * type_size(t));
+    if (st) {
+    } else if (!*data)
       st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory reading %s", f->name, path);
     else if (count && H5Dread(d, mem_type(t), H5S_ALL, H5S_ALL, H5P_DEFAULT, *data) < 0)
       st = lsph_fail(e, LSPH_EDATA, "%s: cannot read dataset %s", f->name, path);
@@ -590,6 +627,9 @@ int lsph_file_get_meta(lsph_file *f, lsph_meta *m, lsph_error *e) {
     return st;
   if (!(m->spacing > 0) || !isfinite(m->spacing))
     return lsph_fail(e, LSPH_EDATA, "%s: spacing %g is not positive", f->name, m->spacing);
+  if (!isfinite(m->origin[0]) || !isfinite(m->origin[1]) || !isfinite(m->origin[2]))
+    return lsph_fail(e, LSPH_EDATA, "%s: origin (%g, %g, %g) is not finite", f->name,
+                     m->origin[0], m->origin[1], m->origin[2]);
   m->crs_wkt = lsph_file_get_attr_str(f, "/", "crs_wkt", e);
   return m->crs_wkt ? LSPH_OK : LSPH_EDATA;
 }
@@ -701,10 +741,17 @@ static int count_rows(lsph_file *f, const char *path, size_t *n, lsph_error *e) 
   if (d < 0) return lsph_fail(e, LSPH_EDATA, "%s: %s is not a dataset", f->name, path);
   hid_t s = H5Dget_space(d);
   hsize_t hd[2] = {0, 0};
-  int r = H5Sget_simple_extent_dims(s, hd, NULL);
+  int r = H5Sget_simple_extent_ndims(s);
+  if (r >= 1 && r <= 2) r = H5Sget_simple_extent_dims(s, hd, NULL);
   H5Sclose(s);
+  size_t count = 0;
+  int st = LSPH_OK;
+  if (r < 1 || r > 2)
+    st = lsph_fail(e, LSPH_EDATA, "%s: %s is not a table of rows (rank %d)", f->name, path, r);
+  else
+    st = dataset_count(f, d, path, r, hd, &count, e);
   H5Dclose(d);
-  if (r < 1) return lsph_fail(e, LSPH_EDATA, "%s: %s is empty or scalar", f->name, path);
+  if (st) return st;
   *n = (size_t)hd[0];
   return LSPH_OK;
 }
@@ -743,6 +790,21 @@ int lsph_file_read_boundary(lsph_file *f, lsph_boundary *b, lsph_error *e) {
       (st = read_column(f, "/boundary/friction", LSPH_U8, n, b->friction, e)) ||
       (st = read_column(f, "/boundary/layer", LSPH_U8, n, b->layer, e)))
     lsph_boundary_free(b);
+  for (size_t i = 0; !st && i < n; i++) {
+    const char *what = NULL;
+    if (!(isfinite(b->x[i]) && isfinite(b->y[i]) && isfinite(b->z[i])))
+      what = "a non-finite position";
+    else if (!(isfinite(b->nx[i]) && isfinite(b->ny[i]) && isfinite(b->nz[i])))
+      what = "a non-finite normal";
+    else if (!(isfinite(b->volume[i]) && b->volume[i] >= 0))
+      what = "a negative or non-finite volume";
+    else if (b->kind[i] > LSPH_BND_WALL || b->friction[i] > 1)
+      what = "an unknown kind or friction flag";
+    if (what) {
+      st = lsph_fail(e, LSPH_EDATA, "%s: /boundary particle %zu has %s", f->name, i, what);
+      lsph_boundary_free(b);
+    }
+  }
   return st;
 }
 
@@ -801,6 +863,21 @@ int lsph_file_read_fluid(lsph_file *f, const char *group, lsph_fluid *fl, lsph_e
     JOIN(p, group, "material");
     st = read_column(f, p, LSPH_I32, n, fl->material, e);
   }
+  for (size_t i = 0; !st && i < n; i++) {
+    const char *what = NULL;
+    if (!(isfinite(fl->x[i]) && isfinite(fl->y[i]) && isfinite(fl->z[i])))
+      what = "a non-finite position";
+    else if (!(isfinite(fl->vx[i]) && isfinite(fl->vy[i]) && isfinite(fl->vz[i])))
+      what = "a non-finite velocity";
+    else if (!(isfinite(fl->rho[i]) && fl->rho[i] > 0 && isfinite(fl->m[i]) && fl->m[i] >= 0))
+      what = "a density that is not positive or a negative mass";
+    else if (!isfinite(fl->p[i]))
+      what = "a non-finite pressure";
+    else if (fl->material[i] < 0)
+      what = "a negative material row";
+    if (what)
+      st = lsph_fail(e, LSPH_EDATA, "%s: %s particle %zu has %s", f->name, group, i, what);
+  }
   if (st) lsph_fluid_free(fl);
   return st;
 }
@@ -856,10 +933,27 @@ int lsph_file_read_materials(lsph_file *f, lsph_materials *t, lsph_error *e) {
   if (!t->m || !col || !names) st = lsph_fail(e, LSPH_ENOMEM, "out of memory");
   t->n = n;
   if (!st) {
-    hid_t d = H5Dopen2(f->fid, "/materials/name", H5P_DEFAULT);
+    hid_t d = lsph_file_has(f, "/materials/name")
+                  ? H5Dopen2(f->fid, "/materials/name", H5P_DEFAULT) : -1;
     hid_t st64 = H5Tcopy(H5T_C_S1);
     H5Tset_size(st64, NAME_LEN);
-    if (d < 0 || (n && H5Dread(d, st64, H5S_ALL, H5S_ALL, H5P_DEFAULT, names) < 0))
+    hsize_t rows = 0;
+    if (d >= 0) { /* H5Dread fills the whole dataspace: it must hold n rows */
+      hid_t sp = H5Dget_space(d), ty = H5Dget_type(d);
+      if (H5Sget_simple_extent_ndims(sp) != 1 || H5Tget_class(ty) != H5T_STRING ||
+          H5Tis_variable_str(ty) > 0)
+        rows = (hsize_t)-1;
+      else
+        H5Sget_simple_extent_dims(sp, &rows, NULL);
+      H5Tclose(ty);
+      H5Sclose(sp);
+    }
+    if (d < 0)
+      st = lsph_fail(e, LSPH_EDATA, "%s: has no dataset /materials/name", f->name);
+    else if (rows != (hsize_t)n)
+      st = lsph_fail(e, LSPH_EDATA, "%s: /materials/name is not %zu fixed-length strings",
+                     f->name, n);
+    else if (n && H5Dread(d, st64, H5S_ALL, H5S_ALL, H5P_DEFAULT, names) < 0)
       st = lsph_fail(e, LSPH_EDATA, "%s: cannot read /materials/name", f->name);
     if (d >= 0) H5Dclose(d);
     H5Tclose(st64);
@@ -874,6 +968,17 @@ int lsph_file_read_materials(lsph_file *f, lsph_materials *t, lsph_error *e) {
   COLUMN(cohesion, "/materials/cohesion");
   COLUMN(friction_angle_deg, "/materials/friction_angle");
 #undef COLUMN
+  for (size_t i = 0; !st && i < n; i++) {
+    const lsph_material *m = &t->m[i];
+    if (!(isfinite(m->density) && m->density > 0 && isfinite(m->viscosity) &&
+          m->viscosity >= 0 && isfinite(m->cohesion) && m->cohesion >= 0 &&
+          m->friction_angle_deg >= 0 && m->friction_angle_deg < 90))
+      st = lsph_fail(e, LSPH_EDATA,
+                     "%s: /materials row %zu has an impossible value (density %g, "
+                     "viscosity %g, cohesion %g, friction angle %g)",
+                     f->name, i, m->density, m->viscosity, m->cohesion,
+                     m->friction_angle_deg);
+  }
   free(col);
   free(names);
   if (st) lsph_materials_free(t);
@@ -897,12 +1002,25 @@ int lsph_file_read_grid(lsph_file *f, const char *path, lsph_grid *g, lsph_error
   int st = lsph_file_read_array(f, path, LSPH_F64, 2, dims, (void **)&z, e);
   if (st) return st;
   g->z = z;
+  if (dims[0] < 1 || dims[1] < 1 || dims[0] > INT_MAX || dims[1] > INT_MAX) {
+    free(z);
+    g->z = NULL;
+    return lsph_fail(e, LSPH_EDATA, "%s: grid %s has %zu x %zu cells", f->name, path,
+                     dims[0], dims[1]);
+  }
   g->nx = (int)dims[1];
   g->ny = (int)dims[0];
   if ((st = lsph_file_get_attr_f64(f, path, "geotransform", 6, g->gt, e)) ||
       !(g->crs_wkt = lsph_file_get_attr_str(f, path, "crs_wkt", e))) {
     lsph_grid_free(g);
     return st ? st : LSPH_EDATA;
+  }
+  int finite = 1;
+  for (int i = 0; i < 6; i++) finite = finite && isfinite(g->gt[i]);
+  if (!finite || g->gt[1] == 0 || g->gt[5] == 0) {
+    lsph_grid_free(g);
+    return lsph_fail(e, LSPH_EDATA, "%s: grid %s has a degenerate geotransform", f->name,
+                     path);
   }
   return LSPH_OK;
 }

@@ -128,19 +128,25 @@ static double col(const double *v, size_t i, double base) {
   return v ? v[i] - base : NAN;
 }
 
-static int write_series(const post_run *run, const char *dir, post_products *p,
-                        const char **tmp, lsph_error *e) {
-  FILE *out;
-  int st = open_table(dir, "series.tsv", p, tmp, &out, e);
+int post_write_series_table(const post_run *run, const char *path, post_products *p,
+                            const char **tmp, lsph_error *e) {
+  int st = post_products_add(p, path, tmp, e);
   if (st) return st;
+  FILE *out = fopen(*tmp, "w");
+  if (!out) return lsph_fail(e, LSPH_EIO, "%s: cannot write: %s", path, strerror(errno));
+  /* mean speed: the speed that carries the kinetic energy, sqrt(2 KE / M) */
+  double mass = 0.0;
+  for (size_t i = 0; i < run->initial.n; i++) mass += run->initial.m[i];
   fprintf(out, "# time_s\tkinetic_energy_J\tmax_speed_m_s\tfront_travel_m\t"
-               "rear_travel_m\tfront_speed_m_s\trear_speed_m_s\n");
+               "rear_travel_m\tfront_speed_m_s\trear_speed_m_s\tmean_speed_m_s\n");
   double f0 = run->front ? run->front[0] : 0.0, r0 = run->rear ? run->rear[0] : 0.0;
-  for (size_t i = 0; i < run->nseries; i++)
-    fprintf(out, "%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\n", run->t[i],
-            col(run->ke, i, 0), col(run->max_speed, i, 0), col(run->front, i, f0),
-            col(run->rear, i, r0), col(run->front_speed, i, 0),
-            col(run->rear_speed, i, 0));
+  for (size_t i = 0; i < run->nseries; i++) {
+    double ke = col(run->ke, i, 0);
+    fprintf(out, "%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\n", run->t[i], ke,
+            col(run->max_speed, i, 0), col(run->front, i, f0), col(run->rear, i, r0),
+            col(run->front_speed, i, 0), col(run->rear_speed, i, 0),
+            mass > 0.0 && ke >= 0.0 ? sqrt(2.0 * ke / mass) : NAN);
+  }
   return close_table(out, *tmp, e);
 }
 
@@ -311,7 +317,10 @@ int post_write_plots(const post_run *run, const post_deposit *d, const post_outl
               lsph_file_name(run->file));
     return LSPH_OK;
   }
-  if ((st = write_series(run, dir, p, &t1, e))) return st;
+  char spath[4096];
+  if ((st = join(spath, sizeof spath, dir, "series.tsv", e)) ||
+      (st = post_write_series_table(run, spath, p, &t1, e)))
+    return st;
   gp_quote(q1, sizeof q1, t1);
   if (run->front || run->rear) {
     snprintf(a, sizeof a, "series=%s; has_front=%d; has_rear=%d;", q1, run->front != NULL,

@@ -117,6 +117,15 @@ int lsph_post_run(const char *input, const lsph_post_options *o, lsph_report *r,
       (st = post_write_outline(&run, &dep, &outline, r, o->outline_path, &products, e)))
     goto done;
   r->outline_written = o->outline_path != NULL;
+  if (o->series_path) {
+    const char *tmp;
+    if (run.nseries < 1)
+      st = lsph_fail(e, LSPH_EDATA, "%s: has no /run/series for --series",
+                     lsph_file_name(run.file));
+    else
+      st = post_write_series_table(&run, o->series_path, &products, &tmp, e);
+    if (st) goto done;
+  }
   lsph_progress(lg, 0.7, "plots");
   if (o->plots_dir && (st = post_write_plots(&run, &dep, &outline, r, o->plots_dir,
                                              o->plot_scripts, &products, lg, e)))

@@ -107,6 +107,11 @@ int post_write_outline(const post_run *run, const post_deposit *d,
                        const char *path, post_products *p, lsph_error *e);
 /* Full path of gnuplot on PATH into buf, or a failure naming the fix. */
 int post_find_gnuplot(char *buf, size_t len, lsph_error *e);
+/* The time series as a TSV table (time, kinetic energy, max speed, front and
+ * rear travel and speed) at path, through the products' temporary names. */
+int post_write_series_table(const post_run *run, const char *path, post_products *p,
+                            const char **tmp, lsph_error *e);
+
 int post_write_plots(const post_run *run, const post_deposit *d,
                      const post_outline *o, const lsph_report *r, const char *dir,
                      const char *scripts, post_products *p, const lsph_log *lg,

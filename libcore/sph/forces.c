@@ -1,5 +1,6 @@
 /* The fluid passes of one evaluation, each a gather over neighbours (no
- * scattered sums, so results do not depend on the thread count):
+ * scattered sums, so results do not depend on the thread count), over the
+ * neighbour lists of the evaluation (pairs.h):
  *  1. pressure from the Tait EOS (eq 11);
  *  2. velocity gradient (fluid + friction walls with the Adami no-slip
  *     velocity), strain rate, effective viscosity, viscous stress
@@ -58,8 +59,7 @@ static void renormalise(int dim, double M[3][3], const double r[3], double g[3])
 void sph_fluid_gradients(lsph_sim *s) {
   sph_fluid_state *f = &s->f;
   const sph_boundary_state *b = &s->b;
-  const sph_cells *g = &s->cells;
-  const sph_kernel *k = &s->k;
+  const sph_pairs *P = &s->pairs;
   const int dim = s->dim;
   const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
   const int wall_shear = !s->c.free_slip;
@@ -71,48 +71,43 @@ void sph_fluid_gradients(lsph_sim *s) {
     const double vi[3] = {f->vx[i], f->vy[i], f->vz[i]};
     const double ri = f->rho[i];
     double G[3][3] = {{0}}, M[3][3] = {{0}}, gr[3] = {0, 0, 0};
-    size_t around[27];
-    int na = sph_cells_around(g, g->fcell[i], around);
-    for (int q = 0; q < na; q++) {
-      size_t c = around[q];
-      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
-        size_t j = g->fitem[t];
-        if (j == i) continue;
-        double dx[3] = {xi - f->x[j], yi - f->y[j], zi - f->z[j]};
-        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-        if (r2 >= k->support2) continue;
-        double F = sph_kernel_f(k, sqrt(r2));
-        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
-        double Vj = f->m[j] / f->rho[j];
-        double dv[3] = {f->vx[j] - vi[0], f->vy[j] - vi[1], f->vz[j] - vi[2]};
-        for (int a = 0; a < 3; a++)
-          for (int bb = 0; bb < 3; bb++) G[a][bb] += Vj * dv[a] * gw[bb];
-        if (marrone) {
-          double dr = Vj * (f->rho[j] - ri);
-          for (int a = 0; a < 3; a++) {
-            gr[a] += dr * gw[a];
-            for (int bb = 0; bb < 3; bb++) M[a][bb] -= Vj * dx[a] * gw[bb];
-          }
+    const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
+    const double *fF = P->ff_f + i * (size_t)P->slots_ff;
+    for (int n = 0, nn = P->ff_n[i]; n < nn; n++) {
+      size_t j = fj[n];
+      double dx[3] = {xi - f->x[j], yi - f->y[j], zi - f->z[j]};
+      double F = fF[n];
+      double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+      double Vj = f->m[j] / f->rho[j];
+      double dv[3] = {f->vx[j] - vi[0], f->vy[j] - vi[1], f->vz[j] - vi[2]};
+      for (int a = 0; a < 3; a++)
+        for (int bb = 0; bb < 3; bb++) G[a][bb] += Vj * dv[a] * gw[bb];
+      if (marrone) {
+        double dr = Vj * (f->rho[j] - ri);
+        for (int a = 0; a < 3; a++) {
+          gr[a] += dr * gw[a];
+          for (int bb = 0; bb < 3; bb++) M[a][bb] -= Vj * dx[a] * gw[bb];
         }
       }
-      for (size_t j = g->bstart[c]; j < g->bend[c]; j++) {
-        double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
-        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-        if (r2 >= k->support2) continue;
-        double F = sph_kernel_f(k, sqrt(r2));
-        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
-        double Vj = b->vol[j];
-        if (wall_shear && b->friction[j]) {
-          double dv[3] = {b->vx[j] - vi[0], b->vy[j] - vi[1], b->vz[j] - vi[2]};
-          for (int a = 0; a < 3; a++)
-            for (int bb = 0; bb < 3; bb++) G[a][bb] += Vj * dv[a] * gw[bb];
-        }
-        if (marrone) {
-          double dr = Vj * (b->rho[j] - ri);
-          for (int a = 0; a < 3; a++) {
-            gr[a] += dr * gw[a];
-            for (int bb = 0; bb < 3; bb++) M[a][bb] -= Vj * dx[a] * gw[bb];
-          }
+    }
+    const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
+    const double *bF = P->fb_f + i * (size_t)P->slots_fb;
+    for (int n = 0, nn = P->fb_n[i]; n < nn; n++) {
+      size_t j = bj[n];
+      double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
+      double F = bF[n];
+      double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+      double Vj = b->vol[j];
+      if (wall_shear && b->friction[j]) {
+        double dv[3] = {b->vx[j] - vi[0], b->vy[j] - vi[1], b->vz[j] - vi[2]};
+        for (int a = 0; a < 3; a++)
+          for (int bb = 0; bb < 3; bb++) G[a][bb] += Vj * dv[a] * gw[bb];
+      }
+      if (marrone) {
+        double dr = Vj * (b->rho[j] - ri);
+        for (int a = 0; a < 3; a++) {
+          gr[a] += dr * gw[a];
+          for (int bb = 0; bb < 3; bb++) M[a][bb] -= Vj * dx[a] * gw[bb];
         }
       }
     }
@@ -157,9 +152,8 @@ static inline void tensor_dot(const double t[T_N], const double v[3], double out
 void sph_fluid_rates(lsph_sim *s) {
   sph_fluid_state *f = &s->f;
   const sph_boundary_state *b = &s->b;
-  const sph_cells *g = &s->cells;
-  const sph_kernel *k = &s->k;
-  const double h = k->h, h2 = h * h;
+  const sph_pairs *P = &s->pairs;
+  const double h = s->k.h, h2 = h * h;
   const double c0 = s->c0;
   const double alpha = s->c.alpha_pi, beta = s->c.beta_pi;
   const int delta = s->c.delta_form != LSPH_DELTA_NONE;
@@ -183,81 +177,78 @@ void sph_fluid_rates(lsph_sim *s) {
                           marrone ? f->grho[2][i] : 0};
     double acc[3] = {0, 0, 0}, drho = 0.0;
     double best_r2 = INFINITY, gap = INFINITY;
-    size_t around[27];
-    int na = sph_cells_around(g, g->fcell[i], around);
-    for (int q = 0; q < na; q++) {
-      size_t c = around[q];
-      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
-        size_t j = g->fitem[t];
-        if (j == i) continue;
-        double dx[3] = {xi - f->x[j], yi - f->y[j], zi - f->z[j]};
-        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-        if (r2 >= k->support2) continue;
-        double F = sph_kernel_f(k, sqrt(r2));
-        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
-        double rj = f->rho[j], mj = f->m[j];
-        double vij[3] = {vi[0] - f->vx[j], vi[1] - f->vy[j], vi[2] - f->vz[j]};
-        drho += mj * (vij[0] * gw[0] + vij[1] * gw[1] + vij[2] * gw[2]);
-        if (delta) {
-          double psi = 2.0 * (rj - ri);
-          if (marrone)
-            psi += (gi[0] + f->grho[0][j]) * dx[0] + (gi[1] + f->grho[1][j]) * dx[1] +
-                   (gi[2] + f->grho[2][j]) * dx[2];
-          drho -= dcoef * psi * r2 * F / (r2 + deps) * (mj / rj);
-        }
-        double vr = vij[0] * dx[0] + vij[1] * dx[1] + vij[2] * dx[2];
-        double Pij = 0.0;
-        if (vr < 0.0) {
-          double phi = h * vr / (r2 + 0.01 * h2);
-          double cj = sph_eos_sound(rj, s->mat[f->mat[j]].rho0, c0);
-          Pij = (-alpha * 0.5 * (ci + cj) * phi + beta * phi * phi) / (0.5 * (ri + rj));
-        }
-        double coef = mj * (Pi + f->p[j] / (rj * rj) + Pij);
-        acc[0] -= coef * gw[0];
-        acc[1] -= coef * gw[1];
-        acc[2] -= coef * gw[2];
-        if (viscous) {
-          double S[T_N], o[3];
-          double irj2 = 1.0 / (rj * rj);
-          for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + f->tau[tt][j] * irj2;
-          tensor_dot(S, gw, o);
-          acc[0] += mj * o[0];
-          acc[1] += mj * o[1];
-          acc[2] += mj * o[2];
-        }
+    const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
+    const double *fF = P->ff_f + i * (size_t)P->slots_ff;
+    for (int n = 0, nn = P->ff_n[i]; n < nn; n++) {
+      size_t j = fj[n];
+      double dx[3] = {xi - f->x[j], yi - f->y[j], zi - f->z[j]};
+      double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      double F = fF[n];
+      double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+      double rj = f->rho[j], mj = f->m[j];
+      double vij[3] = {vi[0] - f->vx[j], vi[1] - f->vy[j], vi[2] - f->vz[j]};
+      drho += mj * (vij[0] * gw[0] + vij[1] * gw[1] + vij[2] * gw[2]);
+      if (delta) {
+        double psi = 2.0 * (rj - ri);
+        if (marrone)
+          psi += (gi[0] + f->grho[0][j]) * dx[0] + (gi[1] + f->grho[1][j]) * dx[1] +
+                 (gi[2] + f->grho[2][j]) * dx[2];
+        drho -= dcoef * psi * r2 * F / (r2 + deps) * (mj / rj);
       }
-      for (size_t j = g->bstart[c]; j < g->bend[c]; j++) {
-        double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
-        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-        if (r2 >= k->support2) continue;
-        if (b->layer[j] == 0 && r2 < best_r2) {
-          best_r2 = r2;
-          gap = dx[0] * b->nx[j] + dx[1] * b->ny[j] + dx[2] * b->nz[j];
-        }
-        double F = sph_kernel_f(k, sqrt(r2));
-        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
-        double rb = b->rho[j], mb = b->rho0[j] * b->vol[j];
-        drho += mb * (vi[0] * gw[0] + vi[1] * gw[1] + vi[2] * gw[2]);
-        double vr = vi[0] * dx[0] + vi[1] * dx[1] + vi[2] * dx[2];
-        double Pib = 0.0;
-        if (vr < 0.0) {
-          double phi = h * vr / (r2 + 0.01 * h2);
-          double cb = sph_eos_sound(rb, b->rho0[j], c0);
-          Pib = (-alpha * 0.5 * (ci + cb) * phi + beta * phi * phi) / (0.5 * (ri + rb));
-        }
-        double coef = mb * (Pi + b->p[j] / (rb * rb) + Pib);
-        acc[0] -= coef * gw[0];
-        acc[1] -= coef * gw[1];
-        acc[2] -= coef * gw[2];
-        if (viscous && wall_shear && b->friction[j]) {
-          double S[T_N], o[3];
-          double irb2 = 1.0 / (rb * rb);
-          for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] * irb2;
-          tensor_dot(S, gw, o);
-          acc[0] += mb * o[0];
-          acc[1] += mb * o[1];
-          acc[2] += mb * o[2];
-        }
+      double vr = vij[0] * dx[0] + vij[1] * dx[1] + vij[2] * dx[2];
+      double Pij = 0.0;
+      if (vr < 0.0) {
+        double phi = h * vr / (r2 + 0.01 * h2);
+        double cj = sph_eos_sound(rj, s->mat[f->mat[j]].rho0, c0);
+        Pij = (-alpha * 0.5 * (ci + cj) * phi + beta * phi * phi) / (0.5 * (ri + rj));
+      }
+      double coef = mj * (Pi + f->p[j] / (rj * rj) + Pij);
+      acc[0] -= coef * gw[0];
+      acc[1] -= coef * gw[1];
+      acc[2] -= coef * gw[2];
+      if (viscous) {
+        double S[T_N], o[3];
+        double irj2 = 1.0 / (rj * rj);
+        for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + f->tau[tt][j] * irj2;
+        tensor_dot(S, gw, o);
+        acc[0] += mj * o[0];
+        acc[1] += mj * o[1];
+        acc[2] += mj * o[2];
+      }
+    }
+    const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
+    const double *bF = P->fb_f + i * (size_t)P->slots_fb;
+    for (int n = 0, nn = P->fb_n[i]; n < nn; n++) {
+      size_t j = bj[n];
+      double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
+      double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      if (b->layer[j] == 0 && r2 < best_r2) {
+        best_r2 = r2;
+        gap = dx[0] * b->nx[j] + dx[1] * b->ny[j] + dx[2] * b->nz[j];
+      }
+      double F = bF[n];
+      double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+      double rb = b->rho[j], mb = b->rho0[j] * b->vol[j];
+      drho += mb * (vi[0] * gw[0] + vi[1] * gw[1] + vi[2] * gw[2]);
+      double vr = vi[0] * dx[0] + vi[1] * dx[1] + vi[2] * dx[2];
+      double Pib = 0.0;
+      if (vr < 0.0) {
+        double phi = h * vr / (r2 + 0.01 * h2);
+        double cb = sph_eos_sound(rb, b->rho0[j], c0);
+        Pib = (-alpha * 0.5 * (ci + cb) * phi + beta * phi * phi) / (0.5 * (ri + rb));
+      }
+      double coef = mb * (Pi + b->p[j] / (rb * rb) + Pib);
+      acc[0] -= coef * gw[0];
+      acc[1] -= coef * gw[1];
+      acc[2] -= coef * gw[2];
+      if (viscous && wall_shear && b->friction[j]) {
+        double S[T_N], o[3];
+        double irb2 = 1.0 / (rb * rb);
+        for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] * irb2;
+        tensor_dot(S, gw, o);
+        acc[0] += mb * o[0];
+        acc[1] += mb * o[1];
+        acc[2] += mb * o[2];
       }
     }
     f->ax[i] = acc[0];

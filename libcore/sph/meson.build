@@ -1,3 +1,3 @@
 # sph wing: appends its C files to lsph_sources (C++ only in terrain/cgal_shim.cpp).
-lsph_sources += files('cells.c', 'forces.c', 'walls.c', 'timestep.c', 'integrate.c',
+lsph_sources += files('cells.c', 'pairs.c', 'forces.c', 'walls.c', 'timestep.c', 'integrate.c',
   'guards.c', 'sim.c', 'series.c', 'controls_io.c', 'checkpoint.c', 'xdmf.c', 'solver.c')

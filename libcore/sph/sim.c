@@ -97,6 +97,7 @@ void lsph_sim_free(lsph_sim *s) {
   fluid_free(&s->f);
   boundary_free(&s->b);
   sph_cells_free(&s->cells);
+  sph_pairs_free(&s->pairs);
   free(s->mat);
   free(s->perm);
   free(s->scratch);
@@ -112,6 +113,7 @@ static int build_cells(lsph_sim *s, lsph_error *e) {
 
 int sph_evaluate(lsph_sim *s, int record, lsph_error *e) {
   int rc = build_cells(s, e);
+  if (!rc) rc = sph_pairs_build(s, e);
   if (rc) return rc;
   sph_fluid_pressure(s);
   sph_wall_extrapolate(s);

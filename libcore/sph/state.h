@@ -10,6 +10,7 @@
 #include "lsph/solver.h"
 #include "cells.h"
 #include "kernel.h"
+#include "pairs.h"
 
 /* Symmetric tensor components. */
 enum { T_XX = 0, T_YY, T_ZZ, T_XY, T_XZ, T_YZ, T_N };
@@ -53,6 +54,7 @@ struct lsph_sim {
   sph_fluid_state f;
   sph_boundary_state b;
   sph_cells cells;
+  sph_pairs pairs;          /* neighbour lists of the current evaluation */
   sph_lattice lat;          /* global lattice the boundary is sorted on */
   double dom_lo[3], dom_hi[3]; /* the domain; leaving it is a blow-up */
   int has_domain;

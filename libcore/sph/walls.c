@@ -1,5 +1,6 @@
 /* The boundary passes of one evaluation, over the active boundary only
- * (particles in cells next to fluid), each a gather over fluid neighbours.
+ * (particles in cells next to fluid), each a gather over its fluid
+ * neighbours from the lists of the evaluation (pairs.h).
  *
  * Adami et al. 2012 generalized wall condition (paper eq 21), static walls:
  *   p_b = sum_f (p_f + rho_f (g - a_b).(x_b - x_f)) W_bf / sum_f W_bf,
@@ -17,31 +18,26 @@ void sph_wall_extrapolate(lsph_sim *s) {
   const sph_fluid_state *f = &s->f;
   sph_boundary_state *b = &s->b;
   const sph_cells *g = &s->cells;
-  const sph_kernel *k = &s->k;
+  const sph_pairs *P = &s->pairs;
   const double grav = s->gravity, c0 = s->c0;
   const double rho0_default = s->mat[0].rho0;
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t q = 0; q < g->nbactive; q++) {
     size_t j = g->bactive[q];
     double sw = 0, sp = 0, sv[3] = {0, 0, 0}, sr0 = 0;
-    size_t around[27];
-    int na = sph_cells_around(g, g->bcell[q], around);
-    for (int a = 0; a < na; a++) {
-      size_t c = around[a];
-      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
-        size_t i = g->fitem[t];
-        double dx = b->x[j] - f->x[i], dy = b->y[j] - f->y[i], dz = b->z[j] - f->z[i];
-        double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= k->support2) continue;
-        double w = sph_kernel_w(k, sqrt(r2));
-        sw += w;
-        /* (g - a_wall) . r_bf with g = (0, 0, -grav), a_wall = 0 */
-        sp += (f->p[i] - f->rho[i] * grav * dz) * w;
-        sv[0] += f->vx[i] * w;
-        sv[1] += f->vy[i] * w;
-        sv[2] += f->vz[i] * w;
-        sr0 += s->mat[f->mat[i]].rho0 * w;
-      }
+    const uint32_t *fi = P->bf_i + q * (size_t)P->slots_bf;
+    const double *fw = P->bf_w + q * (size_t)P->slots_bf;
+    for (int n = 0, nn = P->bf_n[q]; n < nn; n++) {
+      size_t i = fi[n];
+      double dz = b->z[j] - f->z[i];
+      double w = fw[n];
+      sw += w;
+      /* (g - a_wall) . r_bf with g = (0, 0, -grav), a_wall = 0 */
+      sp += (f->p[i] - f->rho[i] * grav * dz) * w;
+      sv[0] += f->vx[i] * w;
+      sv[1] += f->vy[i] * w;
+      sv[2] += f->vz[i] * w;
+      sr0 += s->mat[f->mat[i]].rho0 * w;
     }
     b->sumw[j] = sw;
     if (sw > 0.0) {
@@ -64,25 +60,19 @@ void sph_wall_stress(lsph_sim *s) {
   const sph_fluid_state *f = &s->f;
   sph_boundary_state *b = &s->b;
   const sph_cells *g = &s->cells;
-  const sph_kernel *k = &s->k;
+  const sph_pairs *P = &s->pairs;
   if (s->c.free_slip) return;
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t q = 0; q < g->nbactive; q++) {
     size_t j = g->bactive[q];
     double st[T_N] = {0};
     if (b->friction[j] && b->sumw[j] > 0.0) {
-      size_t around[27];
-      int na = sph_cells_around(g, g->bcell[q], around);
-      for (int a = 0; a < na; a++) {
-        size_t c = around[a];
-        for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
-          size_t i = g->fitem[t];
-          double dx = b->x[j] - f->x[i], dy = b->y[j] - f->y[i], dz = b->z[j] - f->z[i];
-          double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= k->support2) continue;
-          double w = sph_kernel_w(k, sqrt(r2));
-          for (int tt = 0; tt < T_N; tt++) st[tt] += f->tau[tt][i] * w;
-        }
+      const uint32_t *fi = P->bf_i + q * (size_t)P->slots_bf;
+      const double *fw = P->bf_w + q * (size_t)P->slots_bf;
+      for (int n = 0, nn = P->bf_n[q]; n < nn; n++) {
+        size_t i = fi[n];
+        double w = fw[n];
+        for (int tt = 0; tt < T_N; tt++) st[tt] += f->tau[tt][i] * w;
       }
       for (int tt = 0; tt < T_N; tt++) st[tt] /= b->sumw[j];
     }
@@ -97,6 +87,7 @@ void sph_wall_obstacle_force(lsph_sim *s, double out[3]) {
   const sph_fluid_state *f = &s->f;
   const sph_boundary_state *b = &s->b;
   const sph_cells *g = &s->cells;
+  const sph_pairs *P = &s->pairs;
   const sph_kernel *k = &s->k;
   const double h = k->h, h2 = h * h, c0 = s->c0;
   const int wall_shear = !s->c.free_slip;
@@ -107,27 +98,25 @@ void sph_wall_obstacle_force(lsph_sim *s, double out[3]) {
     double rb = b->rho[j], mb = b->rho0[j] * b->vol[j];
     double Pb = b->p[j] / (rb * rb);
     double cb = sph_eos_sound(rb, b->rho0[j], c0);
-    size_t around[27];
-    int na = sph_cells_around(g, g->bcell[q], around);
-    for (int a = 0; a < na; a++) {
-      size_t c = around[a];
-      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
-        size_t i = g->fitem[t];
+    const uint32_t *fi = P->bf_i + q * (size_t)P->slots_bf;
+    const double *fF = P->bf_f + q * (size_t)P->slots_bf;
+    {
+      for (int n = 0, nn = P->bf_n[q]; n < nn; n++) {
+        size_t i = fi[n];
         double dx[3] = {f->x[i] - b->x[j], f->y[i] - b->y[j], f->z[i] - b->z[j]};
         double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-        if (r2 >= k->support2) continue;
-        double F = sph_kernel_f(k, sqrt(r2));
+        double F = fF[n];
         double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
         double ri = f->rho[i], mi = f->m[i];
         double vr = f->vx[i] * dx[0] + f->vy[i] * dx[1] + f->vz[i] * dx[2];
-        double P = 0.0;
+        double visc = 0.0;
         if (vr < 0.0) {
           double phi = h * vr / (r2 + 0.01 * h2);
           double ci = sph_eos_sound(ri, s->mat[f->mat[i]].rho0, c0);
-          P = (-s->c.alpha_pi * 0.5 * (ci + cb) * phi + s->c.beta_pi * phi * phi) /
+          visc = (-s->c.alpha_pi * 0.5 * (ci + cb) * phi + s->c.beta_pi * phi * phi) /
               (0.5 * (ri + rb));
         }
-        double coef = mi * mb * (f->p[i] / (ri * ri) + Pb + P);
+        double coef = mi * mb * (f->p[i] / (ri * ri) + Pb + visc);
         double fo[3] = {coef * gw[0], coef * gw[1], coef * gw[2]};
         if (wall_shear && b->friction[j]) {
           double S[T_N];

@@ -360,7 +360,9 @@ int lsph_boundary_from_grid(const lsph_grid *g, const lsph_terrain_options *o,
                      "spacing or a smaller window", dp, estimate, need / 1e9,
                      bpp, limit / 1e9);
   if (estimate < 0.5)
-    return lsph_fail(e, LSPH_EDATA, "terrain: no cell with data in the region");
+    return lsph_fail(e, LSPH_EDATA,
+                     "terrain: the region (surface area %.3g m^2) holds no particle at "
+                     "spacing %g m", area, dp);
   lsph_logf(lg, LSPH_LOG_INFO, "surface area %.6g m^2: about %.0f particles in "
             "%d layer%s", area, estimate, layers, layers > 1 ? "s" : "");
 

@@ -2,6 +2,7 @@
  * the window and the clip polygon), lay the boundary particles over it (3D)
  * or along a profile (2D), and write the pipeline file. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -128,7 +129,15 @@ int lsph_dem2bnd(const lsph_dem2bnd_options *o, const lsph_log *lg,
     to.origin[0] = floor(0.5 * (rb[0] + rb[2]));
     to.origin[1] = floor(0.5 * (rb[1] + rb[3]));
     to.origin[2] = floor(zmin);
-    if ((rc = lsph_boundary_from_grid(g, &to, &b, lg, e))) goto done;
+    if ((rc = lsph_boundary_from_grid(g, &to, &b, lg, e))) {
+      /* name the DEM rather than "terrain" */
+      if (e && !strncmp(e->msg, "terrain: ", 9)) {
+        char why[sizeof e->msg];
+        snprintf(why, sizeof why, "%s", e->msg + 9);
+        lsph_fail(e, rc, "%s: %s", o->dem, why);
+      }
+      goto done;
+    }
   } else {
     size_t nv = o->profile_vertices;
     pv = malloc(2 * nv * sizeof *pv);

@@ -65,6 +65,11 @@ if command -v gdalinfo >/dev/null; then
 fi
 ls -a "$T/r" | grep -q '\.tmp' && bad "temporaries left in $T/r"
 
+expect_rc 0 "--series" "$POST" "$T/run.h5" -q --series "$T/series.tsv"
+head -1 "$T/series.tsv" | grep -q 'mean_speed_m_s' || bad "series header"
+awk -F'\t' '!/^#/ { n++; if (NF != 8 || $8 < 0) bad = 1 } END { exit (bad || n < 2) }' \
+  "$T/series.tsv" || bad "series rows have 8 columns and a mean speed"
+
 if command -v gnuplot >/dev/null; then
   expect_rc 0 "plots" "$POST" "$T/run.h5" -q --plots "$T/p"
   for f in deposit.png motion.png energy.png series.tsv deposit_map.tsv; do

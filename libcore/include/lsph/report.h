@@ -37,6 +37,7 @@ typedef struct lsph_post_options {
   const char *rasters_dir;   /* NULL: no rasters */
   const char *outline_path;  /* NULL: no outline; .geojson/.json or .gpkg */
   const char *plots_dir;     /* NULL: no plots */
+  const char *series_path;   /* NULL: none; the time series as a TSV table */
   const char *observed_path; /* NULL: no comparison */
   const char *plot_scripts;  /* folder of the *.gp scripts; NULL: default */
 } lsph_post_options;

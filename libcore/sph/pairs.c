@@ -1,0 +1,158 @@
+#include "pairs.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "state.h"
+
+static int grow(void **p, size_t n, size_t size) {
+  void *q = realloc(*p, (n ? n : 1) * size);
+  if (!q) return -1;
+  *p = q;
+  return 0;
+}
+
+static int size_arrays(sph_pairs *p, size_t nf, size_t nq, int force) {
+  if (!force && nf <= p->cap_nf && nq <= p->cap_nq) return 0;
+  size_t cf = nf > p->cap_nf || force ? nf + nf / 8 + 16 : p->cap_nf;
+  size_t cq = nq > p->cap_nq || force ? nq + nq / 8 + 16 : p->cap_nq;
+  if (cf < p->cap_nf) cf = p->cap_nf;
+  if (cq < p->cap_nq) cq = p->cap_nq;
+  if (grow((void **)&p->ff_j, cf * p->slots_ff, sizeof *p->ff_j) ||
+      grow((void **)&p->ff_f, cf * p->slots_ff, sizeof *p->ff_f) ||
+      grow((void **)&p->ff_n, cf, sizeof *p->ff_n) ||
+      grow((void **)&p->fb_j, cf * p->slots_fb, sizeof *p->fb_j) ||
+      grow((void **)&p->fb_f, cf * p->slots_fb, sizeof *p->fb_f) ||
+      grow((void **)&p->fb_n, cf, sizeof *p->fb_n) ||
+      grow((void **)&p->bf_i, cq * p->slots_bf, sizeof *p->bf_i) ||
+      grow((void **)&p->bf_w, cq * p->slots_bf, sizeof *p->bf_w) ||
+      grow((void **)&p->bf_f, cq * p->slots_bf, sizeof *p->bf_f) ||
+      grow((void **)&p->bf_n, cq, sizeof *p->bf_n))
+    return -1;
+  p->cap_nf = cf;
+  p->cap_nq = cq;
+  return 0;
+}
+
+/* One scan; returns the largest neighbour counts seen (which may exceed the
+ * slots, in which case the lists are incomplete). */
+static void scan(lsph_sim *s, int *mff, int *mfb, int *mbf) {
+  sph_pairs *p = &s->pairs;
+  const sph_fluid_state *f = &s->f;
+  const sph_boundary_state *b = &s->b;
+  const sph_cells *g = &s->cells;
+  const sph_kernel *k = &s->k;
+  const int sff = p->slots_ff, sfb = p->slots_fb, sbf = p->slots_bf;
+  int a = 0, c_ = 0, d = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : a, c_)
+  for (size_t i = 0; i < f->n; i++) {
+    const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
+    uint32_t *fj = p->ff_j + i * (size_t)sff, *bj = p->fb_j + i * (size_t)sfb;
+    double *ffv = p->ff_f + i * (size_t)sff, *fbv = p->fb_f + i * (size_t)sfb;
+    int nff = 0, nfb = 0;
+    size_t around[27];
+    int na = sph_cells_around(g, g->fcell[i], around);
+    for (int q = 0; q < na; q++) {
+      size_t c = around[q];
+      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
+        size_t j = g->fitem[t];
+        if (j == i) continue;
+        double dx = xi - f->x[j], dy = yi - f->y[j], dz = zi - f->z[j];
+        double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= k->support2) continue;
+        if (nff < sff) {
+          fj[nff] = (uint32_t)j;
+          ffv[nff] = sph_kernel_f(k, sqrt(r2));
+        }
+        nff++;
+      }
+      for (size_t j = g->bstart[c]; j < g->bend[c]; j++) {
+        double dx = xi - b->x[j], dy = yi - b->y[j], dz = zi - b->z[j];
+        double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= k->support2) continue;
+        if (nfb < sfb) {
+          bj[nfb] = (uint32_t)j;
+          fbv[nfb] = sph_kernel_f(k, sqrt(r2));
+        }
+        nfb++;
+      }
+    }
+    p->ff_n[i] = nff;
+    p->fb_n[i] = nfb;
+    if (nff > a) a = nff;
+    if (nfb > c_) c_ = nfb;
+  }
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : d)
+  for (size_t q = 0; q < g->nbactive; q++) {
+    size_t j = g->bactive[q];
+    uint32_t *fi = p->bf_i + q * (size_t)sbf;
+    double *wv = p->bf_w + q * (size_t)sbf, *fv = p->bf_f + q * (size_t)sbf;
+    int n = 0;
+    size_t around[27];
+    int na = sph_cells_around(g, g->bcell[q], around);
+    for (int a2 = 0; a2 < na; a2++) {
+      size_t c = around[a2];
+      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
+        size_t i = g->fitem[t];
+        double dx = b->x[j] - f->x[i], dy = b->y[j] - f->y[i], dz = b->z[j] - f->z[i];
+        double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= k->support2) continue;
+        if (n < sbf) {
+          double r = sqrt(r2);
+          fi[n] = (uint32_t)i;
+          wv[n] = sph_kernel_w(k, r);
+          fv[n] = sph_kernel_f(k, r);
+        }
+        n++;
+      }
+    }
+    p->bf_n[q] = n;
+    if (n > d) d = n;
+  }
+  *mff = a;
+  *mfb = c_;
+  *mbf = d;
+}
+
+int sph_pairs_build(lsph_sim *s, lsph_error *e) {
+  sph_pairs *p = &s->pairs;
+  const size_t nf = s->f.n, nq = s->cells.nbactive;
+  if (nf >= UINT32_MAX || s->b.n >= UINT32_MAX)
+    return lsph_fail(e, LSPH_EDATA, "scene: more than 2^32 particles");
+  if (!p->slots_ff) {
+    /* about twice the neighbours of a regular lattice at h = 1.3 dp */
+    p->slots_ff = s->dim == 2 ? 48 : 160;
+    p->slots_fb = s->dim == 2 ? 48 : 160;
+    p->slots_bf = s->dim == 2 ? 48 : 160;
+  }
+  int force = 0;
+  for (;;) {
+    if (size_arrays(p, nf, nq, force))
+      return lsph_fail(e, LSPH_ENOMEM, "neighbour lists: out of memory");
+    p->nf = nf;
+    p->nq = nq;
+    int mff, mfb, mbf;
+    scan(s, &mff, &mfb, &mbf);
+    if (mff <= p->slots_ff && mfb <= p->slots_fb && mbf <= p->slots_bf) return LSPH_OK;
+    /* more neighbours than slots somewhere: widen and scan again */
+    if (mff > p->slots_ff) p->slots_ff = mff + mff / 4 + 4;
+    if (mfb > p->slots_fb) p->slots_fb = mfb + mfb / 4 + 4;
+    if (mbf > p->slots_bf) p->slots_bf = mbf + mbf / 4 + 4;
+    force = 1;
+  }
+}
+
+void sph_pairs_free(sph_pairs *p) {
+  free(p->ff_j);
+  free(p->ff_f);
+  free(p->ff_n);
+  free(p->fb_j);
+  free(p->fb_f);
+  free(p->fb_n);
+  free(p->bf_i);
+  free(p->bf_w);
+  free(p->bf_f);
+  free(p->bf_n);
+  memset(p, 0, sizeof *p);
+}

@@ -1,0 +1,80 @@
+#!/bin/bash
+# The whole pipeline, dem2bnd | seed | run | post, from the command line:
+# on a synthetic slope the pipe route equals the file route; on the real
+# default-scene DEM (Debian's Jacksboro DEM, as scripts/default-scene.sh
+# converts it) a short coarse run conserves mass and volume and reports
+# sensible figures.
+set -u
+B=${LSPH_BUILD:?}/tools
+S=${LSPH_SOURCE:?}
+T=$(mktemp -d /tmp/lsph-pipeline-cli-XXXXXX)
+trap 'rm -rf "$T"' EXIT
+cd "$T" || exit 1
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
+passed=0 failed=0
+ok() { passed=$((passed + 1)); echo "ok: $1"; }
+bad() { failed=$((failed + 1)); echo "FAIL: $1"; }
+json() { # key file: the number after "key":
+  sed -n "s/.*\"$1\": *\([-0-9.eE+]*\).*/\1/p" "$2" | head -1
+}
+
+# ---- pipe equals files, on a 30 degree slope ending in a flat ---------------
+awk 'BEGIN { print "ncols 60"; print "nrows 30"; print "xllcorner 600000";
+  print "yllcorner 5000000"; print "cellsize 2"; print "NODATA_value -9999";
+  for (r = 0; r < 30; r++) { line = "";
+    for (c = 0; c < 60; c++) { x = 2 * c + 1; z = x < 70 ? (70 - x) * 0.57735 : 0;
+      line = line sprintf("%s%.4f", c ? " " : "", 100 + z) }
+    print line } }' > slope.asc
+gdal_translate -q -a_srs EPSG:32633 slope.asc slope.tif || bad "gdal_translate"
+cat > src.geojson <<'GJ'
+{ "type": "FeatureCollection",
+  "crs": { "type": "name", "properties": { "name": "urn:ogc:def:crs:EPSG::32633" } },
+  "features": [ { "type": "Feature", "properties": {},
+    "geometry": { "type": "Polygon", "coordinates": [[ [600014, 5000022], [600030, 5000022],
+      [600030, 5000038], [600014, 5000038], [600014, 5000022] ]] } } ] }
+GJ
+seed_opts=(--release src.geojson --thickness 4 --material "$S/data/materials/shuicheng.toml")
+run_opts=(--time 0.05 -j 1)
+"$B/lsph-dem2bnd" slope.tif -s 2 -q -o t.h5 &&
+  "$B/lsph-seed" t.h5 -q "${seed_opts[@]}" -o s.h5 &&
+  "$B/lsph-run" s.h5 -q "${run_opts[@]}" -o r.h5 &&
+  "$B/lsph-post" r.h5 --json > files.json || bad "file route"
+"$B/lsph-dem2bnd" slope.tif -s 2 -q | "$B/lsph-seed" -q "${seed_opts[@]}" |
+  "$B/lsph-run" -q "${run_opts[@]}" | "$B/lsph-post" --json > pipe.json
+rcs=("${PIPESTATUS[@]}")
+[ "${rcs[*]}" = "0 0 0 0" ] && ok "pipe route runs" || bad "pipe route exit codes ${rcs[*]}"
+[ -s files.json ] && cmp -s files.json pipe.json && ok "pipe route equals file route" ||
+  bad "pipe and file routes differ: $(diff files.json pipe.json | head -5)"
+
+# a stage whose input pipe is cut short says so and writes nothing
+"$B/lsph-dem2bnd" slope.tif -s 2 -q | head -c 2000 | "$B/lsph-seed" "${seed_opts[@]}" -o cut.h5 2> err
+rc=$?
+[ $rc -eq 1 ] && [ ! -e cut.h5 ] && [ "$(wc -l < err)" -eq 1 ] && grep -q '^seed: stdin: ' err &&
+  ok "truncated pipe refused" || bad "truncated pipe: rc $rc, $(cat err)"
+
+# ---- the real DEM of the default scene ----------------------------------------
+if ! "$S/scripts/default-scene.sh" "$T/jacksboro.tif" 2> scene.err; then
+  bad "default scene DEM: $(cat scene.err)"
+else
+  . "$S/data/scene.env"
+  "$B/lsph-dem2bnd" jacksboro.tif --t_srs "$CRS" --window 748100,4044900,749700,4045900 \
+    -s 20 -q -o jt.h5 &&
+    "$B/lsph-seed" jt.h5 -q --release "$S/$RELEASE" --thickness 40 --material "$S/$MATERIAL" \
+      -o js.h5 &&
+    "$B/lsph-run" js.h5 -q --time 1 -o jr.h5 &&
+    "$B/lsph-post" jr.h5 --json > real.json 2> real.err || bad "real DEM pipeline: $(cat real.err)"
+  if [ -s real.json ]; then
+    src=$(json source_volume_m3 real.json)
+    bal=$(json mass_balance real.json) h=$(json fall_height_m real.json)
+    # 400 m x 350 m x 40 m at 20 m spacing: 20 x 17.5 columns -> 350 x 2 x 8000 m^3
+    awk -v v="$src" 'BEGIN { exit !(v > 0.95 * 5.6e6 && v < 1.05 * 5.6e6) }' &&
+      ok "source volume $src m^3 (5.6e6 within 5%)" || bad "source volume $src"
+    awk -v b="$bal" 'BEGIN { exit !(b * b < 1e-20) }' && ok "mass balance $bal" ||
+      bad "mass balance $bal"
+    awk -v h="$h" 'BEGIN { exit !(h >= 0 && h < 700) }' && ok "fall height $h m after 1 s" ||
+      bad "fall height $h"
+  fi
+fi
+
+echo "pipeline: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
