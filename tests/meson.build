@@ -21,6 +21,10 @@ unit_tests = {
   'solver_hydrostatic': 'unit/test_solver_hydrostatic.c',
   'solver_dambreak': 'unit/test_solver_dambreak.c',
   'solver_incline': 'unit/test_solver_incline.c',
+  'solver_threads': 'unit/test_solver_threads.c',
+  'solver_obstacle': 'unit/test_solver_obstacle.c',
+  'solver_series': 'unit/test_solver_series.c',
+  'solver_maxima': 'unit/test_solver_maxima.c',
   'seed_volume': 'unit/test_seed_volume.c',
   'seed_mesh': 'unit/test_seed_mesh.c',
   'seed_material': 'unit/test_seed_material.c',
@@ -52,6 +56,9 @@ endforeach
 lsph_badfile = executable('lsph-badfile', 'fuzz/badfile.c', dependencies: lsph_dep)
 bad_input_tests = {
   'bad_dem2bnd': 'cli/bad_dem2bnd.sh',
+  'bad_seed': 'cli/bad_seed.sh',
+  'bad_run': 'cli/bad_run.sh',
+  'bad_post': 'cli/bad_post.sh',
 }
 foreach name, script : bad_input_tests
   test(name, bash, args: [files(script)], env: test_env, suite: 'cli',

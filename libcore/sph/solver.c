@@ -229,9 +229,14 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   double end = r.c.until_rest ? r.c.max_time : r.c.end_time;
   if (rq->dry_run) {
     /* memory: the solver's arrays (about 40 doubles a fluid particle, 27 a
-     * boundary particle), the neighbour grid and the file image */
+     * boundary particle), the neighbour grid, the neighbour lists (slots of
+     * 12 bytes for fluid pairs, 20 for boundary-fluid pairs) and the file
+     * image */
+    const sph_pairs *pl = &s->pairs;
     sum->memory_bytes = (double)sum->fluid * (40 * 8 + 24) + (double)sum->boundary * (27 * 8 + 12) +
                         (double)s->cells.ncell * 33 +
+                        (double)sum->fluid * 12.0 * (pl->slots_ff + pl->slots_fb) +
+                        (double)s->cells.nbactive * 20.0 * pl->slots_bf +
                         (double)(sum->fluid * lsph_fluid_bytes_per_particle() +
                                  sum->boundary * lsph_boundary_bytes_per_particle());
     double t0 = wall_now();
@@ -361,7 +366,7 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
     lsph_error e2 = {0};
     char msg[sizeof e->msg];
     snprintf(msg, sizeof msg, "%s", e->msg);
-    snprintf(sum->status, sizeof sum->status, "%s", msg);
+    snprintf(sum->status, sizeof sum->status, "%.*s", (int)sizeof sum->status - 1, msg);
     double tg = s->have_good ? s->good_time : s->time;
     int wrc = write_snapshot(&r, 1, tg, 1, &e2);
     if (!wrc) wrc = write_run(&r, msg, 0, &e2);

@@ -96,7 +96,9 @@ static int slurp(const char *path, char **buf, size_t *len, lsph_error *e) {
  * NULL at the end of the line. */
 static const char *line_token(const char **p, size_t *len) {
   const char *s = *p;
-  while (*s == ' ' || *s == '\t' || *s == '\r') s++;
+  /* every blank but the newline (a token ends at any isspace(), so a
+     vertical tab or form feed left here would give an empty token forever) */
+  while (*s && *s != '\n' && isspace((unsigned char)*s)) s++;
   if (!*s || *s == '\n') {
     *p = s;
     return NULL;

@@ -5,8 +5,9 @@
 #   and passes when: the exit status is RC; stderr is one line (besides the
 #   "Try 'lsph-PROG --help'." of usage errors) reading "PROG: ..." and
 #   matching the extended regex PATTERN; no sanitizer report; nothing left in
-#   $T/out (no output file, no temporary) and nothing on stdout; every file
-#   under $T/in unchanged (checksums before and after).
+#   $T/out (no output file, no temporary) and nothing on stdout; nothing
+#   under $T/in modified or added (mtimes after each case; checksums of every
+#   input at the start and in finish).
 # piped NAME RC PATTERN PROG SCRIPT
 #   the same for a shell pipeline SCRIPT (run in $T/out with bash -o
 #   pipefail off): RC and the stderr checks apply to lsph-PROG, whose stderr
@@ -24,12 +25,14 @@ fails=0
 STDIN=/dev/null
 
 sums() { (cd "$T/in" && find . -type f -print0 | sort -z | xargs -0 -r md5sum); }
+# inputs modified (or entries added) since the stamp of the case began
+touched() { find "$T/in" -newer "$T/stamp" | head -3 | tr '\n' ' '; }
 note_fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 # the common checks after a case; $1 program, $2 name, $3 want rc, $4 rc,
-# $5 pattern, $6 checksums before
+# $5 pattern
 judge() {
-  local prog=$1 name=$2 want=$3 rc=$4 pat=$5 before=$6 why=""
+  local prog=$1 name=$2 want=$3 rc=$4 pat=$5 why="" t
   local lines
   lines=$(grep -v -c "^Try 'lsph-$prog --help'\.$" "$T/err")
   [ "$rc" -eq "$want" ] || why="exit $rc, want $want"
@@ -39,7 +42,8 @@ judge() {
     || why="$why; message does not match '$pat'"
   [ -z "$(ls -A "$T/out")" ] || why="$why; left in the output folder: $(ls -A "$T/out" | tr '\n' ' ')"
   [ ! -s "$T/stdout" ] || why="$why; $(wc -c < "$T/stdout") bytes on stdout"
-  [ "$before" = "$(sums)" ] || why="$why; an input file changed"
+  t=$(touched)
+  [ -z "$t" ] || why="$why; inputs touched: $t"
   if [ -n "$why" ]; then
     note_fail "$prog: $name: ${why#; }"
     sed 's/^/    /' "$T/err" | head -20
@@ -53,25 +57,33 @@ refused() { # prog name rc pattern args...
   local prog=$1 name=$2 want=$3 pat=$4
   shift 4
   cases=$((cases + 1))
-  local before rc
-  before=$(sums)
+  local rc
+  touch "$T/stamp"
+  sleep 0.01
   (cd "$T/out" && exec "$TOOLS/lsph-$prog" "$@" < "$STDIN" > "$T/stdout" 2> "$T/err")
   rc=$?
-  judge "$prog" "$name" "$want" "$rc" "$pat" "$before"
+  judge "$prog" "$name" "$want" "$rc" "$pat"
 }
 
 piped() { # name rc pattern prog script
   local name=$1 want=$2 pat=$3 prog=$4 script=$5
   cases=$((cases + 1))
-  local before rc
-  before=$(sums)
+  local rc
+  touch "$T/stamp"
+  sleep 0.01
   : > "$T/err"
   rc=$(cd "$T/out" && T="$T" TOOLS="$TOOLS" bash -c "$script" 2>/dev/null | tail -1)
   : > "$T/stdout"
-  judge "$prog" "$name" "$want" "${rc:-255}" "$pat" "$before"
+  judge "$prog" "$name" "$want" "${rc:-255}" "$pat"
 }
 
+# call once the inputs are made: their checksums, compared again in finish
+inputs_made() { sums > "$T/sums.start"; }
+
 finish() {
+  if [ -f "$T/sums.start" ] && ! sums | cmp -s - "$T/sums.start"; then
+    note_fail "the checksums of the inputs changed"
+  fi
   echo "$cases cases, $fails failed"
   [ "$fails" -eq 0 ]
 }

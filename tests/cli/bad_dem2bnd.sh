@@ -29,6 +29,8 @@ echo '{"type":"FeatureCollection","features":[]}' > "$I/nofeatures.geojson"
 cp "$SRC/data/materials/shuicheng.toml" "$I/material.toml"
 "$TOOLS/lsph-dem2bnd" "$I/plane.tif" -s 10 -q -o "$I/bnd.h5" || note_fail "dem2bnd cannot make its own file"
 
+inputs_made
+
 # the DEM itself
 refused $P "missing DEM" 1 "nothere.tif: .*(No such file|not exist)" "$I/nothere.tif" -s 5 -o o.h5
 refused $P "empty file" 1 "empty.tif: " "$I/empty.tif" -s 5 -o o.h5

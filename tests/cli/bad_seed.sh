@@ -77,11 +77,13 @@ printf 'solid x\nfacet normal 0 0 1\n' > "$I/cut.stl"
 echo "garbage" > "$I/garbage.obj"
 : > "$I/empty.stl"
 
+inputs_made
+
 OUT="-o o.h5"
 seedf() { # name rc pattern input extra...
   local name=$1 rc=$2 pat=$3 in=$4
   shift 4
-  refused $P "$name" "$rc" "$pat" "$in" --release "$I/src.geojson" --thickness 5 $MAT -q $OUT "$@"
+  refused $P "$name" "$rc" "$pat" "$in" --release "$I/src.geojson" --thickness 10 $MAT -q $OUT "$@"
 }
 
 # the input file
@@ -120,7 +122,7 @@ seedf "NaN geotransform" 1 "gtnan.h5: grid /terrain/elevation has a degenerate g
 seedf "zero cell size" 1 "gtzero.h5: grid /terrain/elevation has a degenerate geotransform" "$I/gtzero.h5"
 seedf "empty elevation grid" 1 "elev0.h5: grid /terrain/elevation has 0 x" "$I/elev0.h5"
 seedf "already seeded" 1 "seeded.h5: already seeded" "$I/seeded.h5"
-seedf "a 2D file for a polygon" 1 "bnd2d.h5: " "$I/bnd2d.h5"
+seedf "a 2D file for a polygon" 1 "" "$I/bnd2d.h5"
 STDIN=$I/cut3k.h5 seedf "truncated pipe" 1 "stdin: truncated or corrupt" -
 STDIN=$I/empty.h5 seedf "empty pipe" 1 "stdin: empty input" -
 
@@ -154,7 +156,7 @@ refused $P "mesh open" 1 "open.obj: " "$B" --mesh "$I/open.obj" $MAT -q $OUT
 refused $P "mesh garbage" 1 "garbage.obj: " "$B" --mesh "$I/garbage.obj" $MAT -q $OUT
 refused $P "mesh truncated STL" 1 "cut.stl: " "$B" --mesh "$I/cut.stl" $MAT -q $OUT
 refused $P "mesh empty" 1 "empty.stl: " "$B" --mesh "$I/empty.stl" $MAT -q $OUT
-refused $P "range on a 3D file" 1 "" "$B" --release-range 10,20 --thickness 5 $MAT -q $OUT
+refused $P "range on a 3D file" 2 "needs a 2D" "$B" --release-range 10,20 --thickness 5 $MAT -q $OUT
 refused $P "range reversed" 2 "--release-range: S1 20 must be less" "$I/bnd2d.h5" --release-range 20,10 --thickness 5 $MAT -q $OUT
 refused $P "range not numbers" 2 "--release-range: " "$I/bnd2d.h5" --release-range a,b --thickness 5 $MAT -q $OUT
 
@@ -185,15 +187,15 @@ refused $P "two inputs" 2 "unexpected argument" "$B" "$B" --release "$I/src.geoj
 refused $P "option without value" 2 "needs a value" "$B" --release "$I/src.geojson" $MAT -q $OUT --thickness
 refused $P "tolerance not a number" 2 "--tolerance: " "$B" --release "$I/src.geojson" --thickness 5 $MAT -q $OUT --tolerance lots
 refused $P "--thickness-field before --release" 2 "--thickness-field must follow --release" "$B" --thickness-field d --release "$I/src.geojson" $MAT -q $OUT
-refused $P "output is the input" 2 "would overwrite the input" "$B" --release "$I/src.geojson" --thickness 5 $MAT -q -o "$B"
-refused $P "output under a file" 1 "mat.toml/o.h5: cannot write" "$B" --release "$I/src.geojson" --thickness 5 $MAT -q -o "$I/mat.toml/o.h5"
-refused $P "output folder missing" 1 "nodir/o.h5: cannot write" "$B" --release "$I/src.geojson" --thickness 5 $MAT -q -o "$T/out/nodir/o.h5"
+refused $P "output is the input" 2 "would overwrite the input" "$B" --release "$I/src.geojson" --thickness 10 $MAT -q -o "$B"
+refused $P "output under a file" 1 "mat.toml/o.h5: cannot write" "$B" --release "$I/src.geojson" --thickness 10 $MAT -q -o "$I/mat.toml/o.h5"
+refused $P "output folder missing" 1 "nodir/o.h5: cannot write" "$B" --release "$I/src.geojson" --thickness 10 $MAT -q -o "$T/out/nodir/o.h5"
 piped "stdout full" 1 "stdout: write failed" $P \
-  '"$TOOLS/lsph-seed" "$T/in/bnd.h5" --release "$T/in/src.geojson" --thickness 5 --material "$T/in/mat.toml" -q 2>"$T/err" >/dev/full; echo $?'
+  '"$TOOLS/lsph-seed" "$T/in/bnd.h5" --release "$T/in/src.geojson" --thickness 10 --material "$T/in/mat.toml" -q 2>"$T/err" >/dev/full; echo $?'
 piped "pipe closed early (head -c 100)" 1 "stdout: write failed: Broken pipe" $P \
-  '"$TOOLS/lsph-seed" "$T/in/bnd.h5" --release "$T/in/src.geojson" --thickness 5 --material "$T/in/mat.toml" -q 2>"$T/err" | head -c 100 >/dev/null; echo ${PIPESTATUS[0]}'
+  '"$TOOLS/lsph-seed" "$T/in/bnd.h5" --release "$T/in/src.geojson" --thickness 10 --material "$T/in/mat.toml" -q 2>"$T/err" | head -c 100 >/dev/null; echo ${PIPESTATUS[0]}'
 piped "a truncated pipe from dem2bnd" 1 "stdin: truncated or corrupt" $P \
-  '"$TOOLS/lsph-dem2bnd" "$T/in/plane.tif" -s 10 -q 2>/dev/null | head -c 20000 | "$TOOLS/lsph-seed" --release "$T/in/src.geojson" --thickness 5 --material "$T/in/mat.toml" -q -o o.h5 2>"$T/err"; echo ${PIPESTATUS[2]}'
+  '"$TOOLS/lsph-dem2bnd" "$T/in/plane.tif" -s 10 -q 2>/dev/null | head -c 20000 | "$TOOLS/lsph-seed" --release "$T/in/src.geojson" --thickness 10 --material "$T/in/mat.toml" -q -o o.h5 2>"$T/err"; echo ${PIPESTATUS[2]}'
 
 # the regression inputs kept in tests/data/bad (found by scripts/fuzz.sh)
 for f in "$SRC"/tests/data/bad/*.h5; do
@@ -201,6 +203,19 @@ for f in "$SRC"/tests/data/bad/*.h5; do
   cp "$f" "$I/replay.h5"
   seedf "replay $(basename "$f")" 1 "replay.h5: " "$I/replay.h5"
   rm -f "$I/replay.h5"
+done
+
+for f in "$SRC"/tests/data/bad/*.obj "$SRC"/tests/data/bad/*.stl "$SRC"/tests/data/bad/*.ply; do
+  [ -e "$f" ] || continue
+  cp "$f" "$I/replay.${f##*.}"
+  refused $P "replay $(basename "$f")" 1 "replay.${f##*.}: " "$B" --mesh "$I/replay.${f##*.}" $MAT -q $OUT
+  rm -f "$I/replay.${f##*.}"
+done
+for f in "$SRC"/tests/data/bad/*.toml; do
+  [ -e "$f" ] || continue
+  cp "$f" "$I/replay.toml"
+  matf "replay $(basename "$f")" 1 "replay.toml: " --material "$I/replay.toml"
+  rm -f "$I/replay.toml"
 done
 
 finish

@@ -1,7 +1,16 @@
 /* Dam break (2D): the surge front against Martin & Moyce 1952 (n^2 = 2,
- * tests/data/martin_moyce_1952.txt): within 10% for 1.5 <= T <= 3 with
- * T = t sqrt(2g/a), within 15% before (see below and docs/solver.md).
- * Water: Newtonian with mu = 1e-3 Pa s. */
+ * tests/data/martin_moyce_1952.txt), T = t sqrt(2g/a), Z = x/a.
+ * Front: the leading edge of the surge, the farthest particle centre plus
+ * dp/2 (the tip is a coherent layer 3-4 particles thick; the farthest
+ * particle with 6 neighbours, or the farthest dp-wide column holding two
+ * particles, give the same Z within 1%).
+ * Within 10% at every reference point from T = 1.5 to 3 (1.60 <= T <= 2.95).
+ * Before T = 1.5 the computation, which removes the gate instantly, runs
+ * ahead of the experiment, whose release took a finite time: +8 to +10% at
+ * T = 0.83-0.85 and +13 to +15% at T = 1.21-1.22, at this resolution
+ * (dp = a/25) and also at dp = a/40 (+10 to +12%, +14 to +16%), with free
+ * slip as with no slip; those points are held to being ahead by at most
+ * 15% (docs/solver.md). Water: Newtonian with mu = 1e-3 Pa s. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,16 +71,16 @@ int main(void) {
     lsph_sim_stats_get(s, &st, &e);
     double z = (st.front + 0.5 * dp) / a;
     double err = fabs(z / Z[i] - 1);
-    if (err > worst) worst = err;
+    if (T[i] >= 1.5 && err > worst) worst = err;
     printf("T %.3f  Z sph %.3f  Z exp %.3f  (%+.1f%%)\n", st.time * tscale, z, Z[i],
            100 * (z / Z[i] - 1));
-    /* Before T = 1.5 the experiment lags every computation that starts from
-     * an instantly removed gate (the gate took a finite time to lift); the
-     * deviation there is held to 15%, from T = 1.5 to 3 to 10%. */
-    double tol = T[i] < 1.5 ? 0.15 : 0.10;
-    CHECK(err <= tol, "front at T = %.3f: %.3f vs %.3f", T[i], z, Z[i]);
+    if (T[i] >= 1.5)
+      CHECK(err <= 0.10, "front at T = %.3f: %.3f vs %.3f (within 10%%)", T[i], z, Z[i]);
+    else
+      CHECK(z >= Z[i] && err <= 0.15, "front at T = %.3f: %.3f vs %.3f (ahead by at most 15%%)",
+            T[i], z, Z[i]);
   }
-  printf("largest deviation %.1f%%\n", 100 * worst);
+  printf("largest deviation for T >= 1.5: %.1f%%\n", 100 * worst);
   lsph_sim_free(s);
   lsph_boundary_free(&b);
   lsph_fluid_free(&f);

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# Fuzz the readers of untrusted input with libFuzzer (clang), for a bounded
+# time per target; not part of the default suite (docs/bad-input.md).
+#
+#   scripts/fuzz.sh [SECONDS] [TARGET...]
+#
+# SECONDS per target (default 60). Targets (tests/fuzz/fuzz_*.c):
+#   pipefile     lsph_file_load and every reader of the pipeline file
+#   options      the shared option parsers (numbers, integers, lists)
+#   text_inputs  material presets and surface meshes (.obj, .stl, .ply)
+# Installs clang when missing (as root or through sudo). Builds in
+# build-fuzz/ (LSPH_FUZZ_DIR), keeps each target's corpus there, and writes
+# what crashes, leaks memory without bound or hangs to build-fuzz/crashes/.
+# Exit status 1 when anything was found: copy a crashing pipeline file to
+# tests/data/bad/ so that the corpus tests replay it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+secs=${1:-60}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(pipefile options text_inputs)
+out=${LSPH_FUZZ_DIR:-build-fuzz}
+say() { printf 'fuzz: %s\n' "$*" >&2; }
+
+if ! command -v clang >/dev/null || ! command -v clang++ >/dev/null; then
+  if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
+  say "installing clang"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends clang >&2
+fi
+# the normal build makes the seed inputs
+scripts/setup.sh
+build=${LSPH_BUILD:-build}
+
+mkdir -p "$out/obj" "$out/crashes"
+san="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+cflags="-g -O1 -std=gnu11 $san -fsanitize=fuzzer-no-link -DLSPH_VERSION=\"fuzz\"
+  -Ilibcore/include -Itools $(pkg-config --cflags hdf5 gdal)"
+libs="$(pkg-config --libs hdf5 gdal) -lembree3 -lgmp -lmpfr -lm"
+objs=()
+for src in libcore/status.c libcore/log.c libcore/particles.c libcore/grid.c \
+           libcore/version.c libcore/io/pipefile.c libcore/source/material.c \
+           libcore/terrain/mesh_io.c tools/tool_common.c; do
+  o="$out/obj/$(echo "${src%.c}" | tr / _).o"
+  if [ ! -f "$o" ] || [ "$src" -nt "$o" ]; then
+    say "compiling $src"
+    # shellcheck disable=SC2086
+    clang $cflags -c "$src" -o "$o"
+  fi
+  objs+=("$o")
+done
+# the CGAL shim only for the version string, not instrumented
+shim="$out/obj/cgal_shim.o"
+if [ ! -f "$shim" ] || [ libcore/terrain/cgal_shim.cpp -nt "$shim" ]; then
+  say "compiling the CGAL shim (slow)"
+  clang++ -O1 -std=c++17 -frounding-math -DCGAL_USE_GMPXX=1 -Ilibcore/include \
+    -c libcore/terrain/cgal_shim.cpp -o "$shim"
+fi
+objs+=("$shim")
+
+# seed corpora: small real files of every stage, and the kept bad inputs
+seeds="$out/seeds"
+mkdir -p "$seeds/pipefile" "$seeds/options" "$seeds/text_inputs"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$build/tools/lsph-case" dam-break --column 0.1 --dp 0.04 -o "$seeds/pipefile/case.h5" 2>/dev/null || true
+"$build/tools/lsph-case" tank --no-fluid --dp 0.2 -o "$seeds/pipefile/boundary.h5" 2>/dev/null || true
+OMP_NUM_THREADS=1 "$build/tools/lsph-run" "$seeds/pipefile/case.h5" --time 0.005 -q \
+  -o "$tmp/run.h5" 2>/dev/null && cp "$tmp/run.h5" "$seeds/pipefile/run.h5" || true
+for f in tests/data/bad/*.h5; do [ -e "$f" ] && cp "$f" "$seeds/pipefile/"; done
+printf '\000%s' 12.5 > "$seeds/options/double"
+printf '\001%s' 42 > "$seeds/options/long"
+printf '\002%s' 1,2,3,4 > "$seeds/options/list"
+{ printf '\000'; cat data/materials/shuicheng.toml; } > "$seeds/text_inputs/material"
+printf '\001v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' \
+  > "$seeds/text_inputs/tetra.obj"
+printf '\002solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' \
+  > "$seeds/text_inputs/tri.stl"
+printf '\003ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' \
+  > "$seeds/text_inputs/tri.ply"
+
+found=0
+for t in "${targets[@]}"; do
+  src=tests/fuzz/fuzz_$t.c
+  [ -f "$src" ] || { say "no target $t"; exit 2; }
+  exe="$out/fuzz_$t"
+  # shellcheck disable=SC2086
+  clang $cflags -fsanitize=fuzzer -c "$src" -o "$out/obj/fuzz_$t.o"
+  # shellcheck disable=SC2086
+  # the option parsers exit(2) on a usage error: in the target's child
+  # process that must be a plain _exit, not libFuzzer's exit handler
+  wrap=""
+  [ "$t" = options ] && wrap="-Wl,--wrap=exit"
+  # shellcheck disable=SC2086
+  clang++ $san -fsanitize=fuzzer $wrap "$out/obj/fuzz_$t.o" "${objs[@]}" $libs -fopenmp -o "$exe"
+  mkdir -p "$out/corpus/$t"
+  maxlen=$(find "$seeds/$t" -type f -printf '%s\n' | sort -n | tail -1)
+  say "$t: ${secs} s"
+  before=$(ls "$out/crashes" | wc -l)
+  ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    "$exe" "$out/corpus/$t" "$seeds/$t" -max_total_time="$secs" -timeout=20 \
+      -rss_limit_mb=2048 -max_len="$((maxlen + 1024))" -print_final_stats=1 \
+      -artifact_prefix="$out/crashes/$t-" 2> "$out/$t.log" || true
+  tail -n 12 "$out/$t.log" | grep -E 'stat::number_of_executed_units|SUMMARY|ERROR' >&2 || true
+  after=$(ls "$out/crashes" | wc -l)
+  if [ "$after" -gt "$before" ]; then
+    say "$t: $((after - before)) finding(s) in $out/crashes (log: $out/$t.log)"
+    found=1
+  fi
+done
+[ "$found" -eq 0 ] && say "nothing found" || say "findings in $out/crashes"
+exit "$found"
