@@ -67,7 +67,13 @@ trap 'rm -rf "$tmp"' EXIT
 "$build/tools/lsph-case" tank --no-fluid --dp 0.2 -o "$seeds/pipefile/boundary.h5" 2>/dev/null || true
 OMP_NUM_THREADS=1 "$build/tools/lsph-run" "$seeds/pipefile/case.h5" --time 0.005 -q \
   -o "$tmp/run.h5" 2>/dev/null && cp "$tmp/run.h5" "$seeds/pipefile/run.h5" || true
-for f in tests/data/bad/*.h5; do [ -e "$f" ] && cp "$f" "$seeds/pipefile/"; done
+# (hdf5-*.h5 crash inside the HDF5 library itself, which lsph cannot fix:
+# they stay out of the seeds so that each run reports only new findings)
+for f in tests/data/bad/*.h5; do
+  case $(basename "$f") in hdf5-*) continue ;; esac
+  [ -e "$f" ] && cp "$f" "$seeds/pipefile/"
+done
+rm -f "$seeds"/pipefile/hdf5-*.h5
 printf '\000%s' 12.5 > "$seeds/options/double"
 printf '\001%s' 42 > "$seeds/options/long"
 printf '\002%s' 1,2,3,4 > "$seeds/options/list"

@@ -74,11 +74,16 @@ int lsph_material_read(const char *path, lsph_material *m, lsph_error *e) {
       named = 1;
       continue;
     }
+    /* what is echoed in a message stays printable */
+    for (char *c = key; *c; c++)
+      if (!isprint((unsigned char)*c)) *c = '?';
+    for (char *c = val; *c; c++)
+      if (!isprint((unsigned char)*c)) *c = '?';
     int k = 0;
     while (k < NKEYS && strcmp(key, keys[k])) k++;
     if (k == NKEYS) {
       rc = lsph_fail(e, LSPH_EDATA,
-                     "%s: line %ld: unknown key '%s' (known: name, density, viscosity, "
+                     "%s: line %ld: unknown key '%.40s' (known: name, density, viscosity, "
                      "cohesion, friction_angle)", path, ln, key);
       break;
     }
@@ -86,7 +91,7 @@ int lsph_material_read(const char *path, lsph_material *m, lsph_error *e) {
     errno = 0;
     double v = strtod(val, &end);
     if (!*val || *end || errno || !isfinite(v)) {
-      rc = lsph_fail(e, LSPH_EDATA, "%s: line %ld: %s: '%s' is not a number", path, ln,
+      rc = lsph_fail(e, LSPH_EDATA, "%s: line %ld: %s: '%.40s' is not a number", path, ln,
                      key, val);
       break;
     }

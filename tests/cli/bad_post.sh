@@ -32,6 +32,8 @@ epsg=$((32600 + ${crs:-32}))
 polygon "$I/bowtie.geojson" "$epsg" "" 0 0 100 100 100 0 0 100
 echo '{"type":"FeatureCollection","features":[]}' > "$I/nofeatures.geojson"
 echo '{"type":"FeatureCollection","features":[' > "$I/cut.geojson"
+polygon "$T/sq.geojson" "$epsg" "" 0 0 100 0 100 100 0 100
+ogr2ogr -q -f "ESRI Shapefile" "$I/nocrs.shp" "$T/sq.geojson" && rm -f "$I/nocrs.prj"
 touch "$I/afile"
 inputs_made
 
@@ -65,6 +67,7 @@ postf "observed missing" 1 "nothere.geojson" "$G" --observed "$I/nothere.geojson
 postf "observed truncated" 1 "cut.geojson: " "$G" --observed "$I/cut.geojson"
 postf "observed no features" 1 "nofeatures.geojson: " "$G" --observed "$I/nofeatures.geojson"
 postf "observed self-intersecting" 1 "bowtie.geojson: .*self-intersect" "$G" --observed "$I/bowtie.geojson"
+postf "observed without CRS" 1 "nocrs.shp: .*CRS" "$G" --observed "$I/nocrs.shp"
 postf "observed is a run file" 1 "run.h5: " "$G" --observed "$G"
 
 # options and products

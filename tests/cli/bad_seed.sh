@@ -69,7 +69,7 @@ printf 'name = x\ndensity = -5\nviscosity = 1\ncohesion = 0\nfriction_angle = 30
 printf 'name = x\ndensity = 2000\nviscosity = 1\ncohesion = 0\nfriction_angle = 90\n' > "$I/m_phi.toml"
 printf 'name = x\ndensity = 2000\nviscosity = 1\ncohesion = 0\n' > "$I/m_missing.toml"
 printf 'density 2000\n' > "$I/m_syntax.toml"
-head -c 2000 /dev/urandom > "$I/m_binary.toml"
+head -c 2000 "$I/plane.tif" > "$I/m_binary.toml"
 # thickness rasters: all nodata, and negative
 gdal_translate -q -a_srs EPSG:32633 "$I/nodata.asc" "$I/thick_nodata.tif"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$I/open.obj"

@@ -22,7 +22,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   lsph_file *f = NULL;
   lsph_error e;
   lsph_error_clear(&e);
-  if (lsph_file_load(path, &f, &e) == LSPH_OK) {
+  int loaded = lsph_file_load(path, &f, &e);
+  unlink(path); /* read whole: not needed any more */
+  if (loaded == LSPH_OK) {
     lsph_meta m;
     if (lsph_file_get_meta(f, &m, &e) == LSPH_OK) lsph_meta_free(&m);
     free(lsph_file_history(f));
