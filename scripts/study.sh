@@ -20,9 +20,14 @@ say() { printf 'study: %s\n' "$*" >&2; }
 mkdir -p "$out"
 
 say "terrain: $DEM at $SPACING m in $CRS, window $WINDOW; source: $RELEASE, $THICKNESS m of $MATERIAL"
+rm -f "$out/run.h5"
+run_status=0
 "$bin/lsph-dem2bnd" "$DEM" --t_srs "$CRS" --window "$WINDOW" -s "$SPACING" |
   "$bin/lsph-seed" --release "$RELEASE" --thickness "$THICKNESS" --material "$MATERIAL" |
-  "$bin/lsph-run" --until-rest --max-time 150 --snapshot-every 5 -o "$out/run.h5"
+  "$bin/lsph-run" --until-rest --max-time 150 --snapshot-every 5 -o "$out/run.h5" || run_status=$?
+# a run stopped by a guard keeps its last good state: report that one, and
+# say so, but do not pass it off as a finished study
+[ -f "$out/run.h5" ] || exit 1
 "$bin/lsph-post" "$out/run.h5" --json --rasters "$out/rasters" --outline "$out/deposit.geojson" \
   --plots "$out/plots" --series "$out/series.tsv" > "$out/summary.json"
 
@@ -30,3 +35,7 @@ say "summary: $out/summary.json"
 say "rasters (GeoTIFF, $CRS): $out/rasters/; deposit outline (GeoJSON): $out/deposit.geojson"
 say "ParaView: $out/run.h5.xmf"
 say "pictures: $out/plots/deposit.png $out/plots/motion.png $out/plots/energy.png"
+if [ "$run_status" -ne 0 ]; then
+  say "the run did not finish (lsph-run exit $run_status, message above); the products are of its last good state"
+  exit "$run_status"
+fi

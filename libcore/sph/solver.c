@@ -163,8 +163,9 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   r.c = *cin;
   if (rq->resume) {
     if (!lsph_file_has(r.f, "/run/checkpoint")) {
-      free_ctx(&r);
-      return lsph_fail(e, LSPH_EDATA, "%s: not a run file or checkpoint (no /run/checkpoint)", name);
+      lsph_fail(e, LSPH_EDATA, "%s: not a run file or checkpoint (no /run/checkpoint)", name);
+      free_ctx(&r); /* name belongs to r.f */
+      return LSPH_EDATA;
     }
     if ((rc = sph_controls_read(r.f, &r.c, e))) {
       free_ctx(&r);
@@ -205,8 +206,11 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   lsph_fluid_free(&fl);
   lsph_materials_free(&mat);
   if (rc) {
-    if (rc == LSPH_EDATA && strncmp(e->msg, name, strlen(name)))
-      lsph_fail(e, rc, "%s: %s", name, e->msg);
+    if (rc == LSPH_EDATA && strncmp(e->msg, name, strlen(name))) {
+      char msg[sizeof e->msg];
+      snprintf(msg, sizeof msg, "%s", e->msg); /* lsph_fail writes into e->msg */
+      lsph_fail(e, rc, "%s: %s", name, msg);
+    }
     free_ctx(&r);
     return rc;
   }
