@@ -93,8 +93,10 @@ int lsph_post_run(const char *input, const lsph_post_options *o, lsph_report *r,
                         ? (r->mass_final_kg - r->mass_initial_kg) / r->mass_initial_kg
                         : NAN;
   if (dep.volume_off_grid > 1e-9 * dep.volume_state)
-    lsph_logf(lg, LSPH_LOG_WARN, "%s: %.6g of the deposit volume lies off the terrain grid",
-              lsph_file_name(run.file), dep.volume_off_grid);
+    lsph_logf(lg, LSPH_LOG_WARN,
+              "%s: %.6g %s (%.3g%%) of the deposit volume lies off the terrain grid",
+              lsph_file_name(run.file), dep.volume_off_grid,
+              run.meta.dim == 3 ? "m^3" : "m^2", 100.0 * dep.volume_off_grid / dep.volume_state);
   if (dep.ncells == 0)
     lsph_logf(lg, LSPH_LOG_WARN,
               "%s: no cell holds %g m of deposit or more: no run-out (lower "
