@@ -772,7 +772,7 @@ int lsph_file_write_boundary(lsph_file *f, const lsph_boundary *b, lsph_error *e
       (st = lsph_file_write_array(f, "/boundary/friction", LSPH_U8, 1, d1, b->friction, "1",
                                   "1 friction boundary (eqs 22-24), 0 free slip", e)) ||
       (st = lsph_file_write_array(f, "/boundary/layer", LSPH_U8, 1, d1, b->layer, "1",
-                                  "0 on the surface, 1, 2, ... below it", e)))
+                                  "layer k lies (k + 1/2) dp below the wall surface", e)))
     return st;
   return LSPH_OK;
 }

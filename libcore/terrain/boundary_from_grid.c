@@ -475,7 +475,10 @@ int lsph_boundary_from_grid(const lsph_grid *g, const lsph_terrain_options *o,
     const double *q = surf.p + 6 * i;
     for (int l = 0; l < layers; l++) {
       size_t k = (size_t)l * n0 + i;
-      double d = l * dp;
+      /* layer k sits (k + 1/2) dp below the surface, as Adami et al. place
+         wall particles: the wall surface lies half a spacing above the first
+         layer, the flow's first particles half a spacing above it */
+      double d = (l + 0.5) * dp;
       out->x[k] = q[0] - d * q[3] - o->origin[0];
       out->y[k] = q[1] - d * q[4] - o->origin[1];
       out->z[k] = q[2] - d * q[5] - o->origin[2];

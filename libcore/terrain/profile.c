@@ -185,11 +185,12 @@ int lsph_boundary_from_profile(const lsph_grid *g, const double *vx,
     else if (!isnan(zm) && s > sm) dzds = (z - zm) / (s - sm);
     double inv = 1.0 / sqrt(1.0 + dzds * dzds);
     double nx = -dzds * inv, nz = inv;
-    for (int l = 0; l < layers; l++) {
+    for (int l = 0; l < layers; l++) { /* (k + 1/2) dp below, as in 3D */
       size_t k = (size_t)l * n0 + i;
-      out->x[k] = s - l * dp * nx;
+      double d = (l + 0.5) * dp;
+      out->x[k] = s - d * nx;
       out->y[k] = 0.0;
-      out->z[k] = z - l * dp * nz - o->origin[2];
+      out->z[k] = z - d * nz - o->origin[2];
       out->nx[k] = nx;
       out->ny[k] = 0.0;
       out->nz[k] = nz;

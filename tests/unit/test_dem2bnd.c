@@ -137,8 +137,10 @@ static double coverage_gap(const lsph_boundary *b, const double origin[3],
           size_t k = (size_t)j * nbx + i;
           for (size_t q = start[k]; q < start[k + 1]; q++) {
             size_t p = items[q];
-            double dx = b->x[p] + origin[0] - X, dy = b->y[p] + origin[1] - Y,
-                   dz = b->z[p] + origin[2] - Z;
+            /* the surface point of a layer-0 particle: dp/2 up its normal */
+            double dx = b->x[p] + 0.5 * dp * b->nx[p] + origin[0] - X,
+                   dy = b->y[p] + 0.5 * dp * b->ny[p] + origin[1] - Y,
+                   dz = b->z[p] + 0.5 * dp * b->nz[p] + origin[2] - Z;
             best = fmin(best, sqrt(dx * dx + dy * dy + dz * dz));
           }
         }
@@ -208,10 +210,10 @@ static void tilted_plane(const char *dir, double a, double b, const char *name) 
     nerr = fmax(nerr, fabs(bd.nx[i] + a * inv));
     nerr = fmax(nerr, fabs(bd.ny[i] + b * inv));
     nerr = fmax(nerr, fabs(bd.nz[i] - inv));
-    /* signed distance to the plane: -layer * dp */
+    /* signed distance to the plane: -(layer + 1/2) dp */
     double x = bd.x[i] + o.origin[0], y = bd.y[i] + o.origin[1], z = bd.z[i] + o.origin[2];
     double dist = (z - plane_z(x, y, &p)) * inv;
-    derr = fmax(derr, fabs(dist + bd.layer[i] * dp));
+    derr = fmax(derr, fabs(dist + (bd.layer[i] + 0.5) * dp));
     if (bd.layer[i] > 2) bad_layer = 1;
     if (bd.volume[i] != dp * dp * dp || bd.kind[i] != LSPH_BND_TERRAIN || bd.friction[i] != 1)
       bad_layer = 1;
@@ -261,7 +263,8 @@ static void curved(const char *dir) {
     double err = 0.0;
     size_t used = 0;
     for (size_t i = 0; rc == 0 && i < b.n; i++) {
-      double x = b.x[i], y = b.y[i];
+      /* the surface point the particle stands for: dp/2 up its normal */
+      double x = b.x[i] + 2.5 * b.nx[i], y = b.y[i] + 2.5 * b.ny[i];
       /* one-sided differences within a cell of the data's edge */
       if (x < 499700 + 15 || x > 500300 - 15 || y < 3999700 + 15 || y > 4000300 - 15)
         continue;
@@ -462,9 +465,10 @@ static void geographic(const char *dir) {
       rc = lsph_boundary_from_grid(&dw.grid, &o, &b, NULL, &e);
       CHECK(rc == 0, "lonlat window particles: %s", e.msg);
       size_t out = 0;
-      for (size_t i = 0; rc == 0 && i < b.n; i++)
-        out += b.x[i] < rq.window[0] || b.x[i] > rq.window[2] || b.y[i] < rq.window[1] ||
-               b.y[i] > rq.window[3];
+      for (size_t i = 0; rc == 0 && i < b.n; i++) { /* surface points: dp/2 up */
+        double x = b.x[i] + 10.0 * b.nx[i], y = b.y[i] + 10.0 * b.ny[i];
+        out += x < rq.window[0] || x > rq.window[2] || y < rq.window[1] || y > rq.window[3];
+      }
       CHECK(rc == 0 && out == 0 && b.n > 0.9 * 1000 * 600 / 400.0,
             "lonlat window: %zu particles, %zu outside", b.n, out);
       lsph_boundary_free(&b);
@@ -503,7 +507,7 @@ static void geographic(const char *dir) {
     CHECK(b.n > 0 && slip, "lonlat: free slip everywhere");
     double zmin = INFINITY;
     for (size_t i = 0; i < b.n; i++)
-      if (b.layer[i] == 0) zmin = fmin(zmin, b.z[i]);
+      if (b.layer[i] == 0) zmin = fmin(zmin, b.z[i] + 25.0 * b.nz[i]); /* surface */
     CHECK(zmin >= 0.0 && zmin < 50.0, "lonlat: origin z below the terrain (%g)", zmin);
     lsph_boundary_free(&b);
     lsph_meta_free(&m);
@@ -599,7 +603,9 @@ static void profile_2d(const char *dir) {
     double serr = 0.0, nerr = 0.0, yabs = 0.0;
     size_t used = 0;
     for (size_t i = 0; i + 1 < n0; i++) {
-      double d = hypot(b.x[i + 1] - b.x[i], b.z[i + 1] - b.z[i]);
+      /* between the surface points (dp/2 up the normals) */
+      double d = hypot(b.x[i + 1] + 1.5 * b.nx[i + 1] - b.x[i] - 1.5 * b.nx[i],
+                       b.z[i + 1] + 1.5 * b.nz[i + 1] - b.z[i] - 1.5 * b.nz[i]);
       if (b.x[i + 1] < L1 - 3.0 * 1.01 || b.x[i] > L1 + 10.0) /* a straight part */
         serr = fmax(serr, fabs(d - 3.0));
       yabs = fmax(yabs, fabs(b.y[i]) + fabs(b.ny[i]));

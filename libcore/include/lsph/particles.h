@@ -26,7 +26,7 @@ typedef struct lsph_boundary {
   double *volume;       /* particle volume, m^3 (m^2 in 2D) */
   uint8_t *kind;        /* enum lsph_boundary_kind */
   uint8_t *friction;    /* 1: friction boundary (paper eqs 22-24); 0: free slip */
-  uint8_t *layer;       /* 0 on the surface, 1, 2, ... below it */
+  uint8_t *layer;       /* layer k lies (k + 1/2) dp below the wall surface */
 } lsph_boundary;
 
 typedef struct lsph_fluid {

@@ -58,7 +58,7 @@ double lsph_memory_limit(void);
 
 /* 3D boundary from the grid. Rows of particles are laid out in a plan frame
  * turned to the terrain's dominant slope direction; along each row and
- * between rows the distance over the surface is dp. Layer k sits k dp below
+ * between rows the distance over the surface is dp. Layer k sits (k + 1/2) dp below
  * the surface along the normal. Refuses (LSPH_ENOMEM, with the estimate)
  * before allocating when the estimate exceeds the memory limit. out is
  * allocated here. */
@@ -86,7 +86,7 @@ int lsph_profile_sample(const lsph_grid *g, const double *vx, const double *vy,
 /* 2D boundary in the profile's (s, z) plane: x = s, the distance along the
  * polyline from its first vertex (the file's origin x/y), z = elevation -
  * origin[2] (origin[0..1] are not used), y = 0; particles dp apart along
- * the curve (s, z(s)), normals (-dz/ds, 0, 1)/|.|, layer k at k dp below
+ * the curve (s, z(s)), normals (-dz/ds, 0, 1)/|.|, layer k at (k + 1/2) dp below
  * along the normal, volume dp^2. The region of o applies to the plan point
  * of each particle. */
 int lsph_boundary_from_profile(const lsph_grid *g, const double *vx,
