@@ -1,8 +1,8 @@
 /* Blow-up detection. A state is refused when a value is not finite, a
- * density leaves the band |rho/rho0 - 1| <= density_band, a particle is
- * behind the first layer of the boundary next to it (more than dp/2 below
- * the wall surface, which lies half a spacing above that layer: it went
- * through), or a particle leaves the domain (the boundary's box widened by
+ * density leaves the band |rho/rho0 - 1| <= density_band, a particle is more
+ * than dp/2 behind the first layer of the boundary next to it (more than one
+ * spacing below the wall surface, which lies half a spacing above that
+ * layer: it went through), or a particle leaves the domain (the boundary's box widened by
  * two kernel supports sideways and one below; no limit above). The message
  * names the step, the time, the particle (its row in /fluid) and the cause;
  * the lowest row is named when several fail. */
@@ -49,7 +49,7 @@ int sph_guard_finite(lsph_sim *s, const char *stage, lsph_error *e) {
 
 int sph_guard_state(lsph_sim *s, lsph_error *e) {
   const sph_fluid_state *f = &s->f;
-  const double band = s->c.density_band, gap = 0.0;
+  const double band = s->c.density_band, gap = -0.5 * s->dp;
   size_t bad = (size_t)-1;
   int why = 0;
   for (size_t i = 0; i < f->n; i++) {
