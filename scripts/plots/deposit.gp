@@ -17,7 +17,8 @@ set xtics rotate by 30 right
 set cblabel 'deposit thickness (m)'
 set palette defined (0 '#fff7bc', 0.35 '#fec44f', 0.7 '#d95f0e', 1 '#7f2704')
 set key top right box opaque
-set datafile missing 'NaN'
+# NaN cells stay in the table as points (drawn empty): 'with image' needs
+# the whole regular grid, and skipping them as missing shears the picture
 set autoscale fix
 plot map using 1:2:3:3:3 with rgbimage notitle, \
      map using 1:2:4 with image title 'thickness', \
