@@ -333,16 +333,24 @@ static int march_row(const lsph_grid *g, const frame *f,
   return 0;
 }
 
-int lsph_boundary_from_grid(const lsph_grid *g, const lsph_terrain_options *o,
-                            lsph_boundary *out, const lsph_log *lg,
-                            lsph_error *e) {
-  memset(out, 0, sizeof *out);
+int lsph_terrain_options_check(const lsph_terrain_options *o, lsph_error *e) {
   double dp = o->spacing;
   int layers = o->layers;
   if (!(dp > 0.0) || !isfinite(dp))
     return lsph_fail(e, LSPH_EUSAGE, "spacing: must be a positive length, not %g", dp);
   if (layers < 1 || layers > 255)
     return lsph_fail(e, LSPH_EUSAGE, "layers: must be 1..255, not %d", layers);
+  return LSPH_OK;
+}
+
+int lsph_boundary_from_grid(const lsph_grid *g, const lsph_terrain_options *o,
+                            lsph_boundary *out, const lsph_log *lg,
+                            lsph_error *e) {
+  memset(out, 0, sizeof *out);
+  double dp = o->spacing;
+  int layers = o->layers;
+  int rc0 = lsph_terrain_options_check(o, e);
+  if (rc0) return rc0;
   if (g->nx < 2 || g->ny < 2 || g->gt[2] != 0.0 || g->gt[4] != 0.0)
     return lsph_fail(e, LSPH_EDATA, "terrain: need a north-up grid of at least 2 x 2 cells");
 

@@ -108,10 +108,8 @@ int lsph_boundary_from_profile(const lsph_grid *g, const double *vx,
   memset(out, 0, sizeof *out);
   double dp = o->spacing;
   int layers = o->layers;
-  if (!(dp > 0.0) || !isfinite(dp))
-    return lsph_fail(e, LSPH_EUSAGE, "spacing: must be a positive length, not %g", dp);
-  if (layers < 1 || layers > 255)
-    return lsph_fail(e, LSPH_EUSAGE, "layers: must be 1..255, not %d", layers);
+  int rc0 = lsph_terrain_options_check(o, e);
+  if (rc0) return rc0;
   double L;
   int rc = polyline_length(vx, vy, nv, &L, e);
   if (rc) return rc;

@@ -62,6 +62,10 @@ double lsph_memory_limit(void);
  * the surface along the normal. Refuses (LSPH_ENOMEM, with the estimate)
  * before allocating when the estimate exceeds the memory limit. out is
  * allocated here. */
+/* Usage check shared by the grid and profile builders: spacing > 0, layers
+ * 1..255. */
+int lsph_terrain_options_check(const lsph_terrain_options *o, lsph_error *e);
+
 int lsph_boundary_from_grid(const lsph_grid *g, const lsph_terrain_options *o,
                             lsph_boundary *out, const lsph_log *lg,
                             lsph_error *e);
