@@ -34,6 +34,7 @@ unit_tests = {
   'grid_io': 'unit/test_grid_io.c',
   'report_post': ['unit/test_report_post.c', 'unit/test_report_synthetic.c'],
   'pipefile': 'unit/test_pipefile.c',
+  'accuracy': 'unit/test_accuracy.c',
 }
 foreach name, src : unit_tests
   test(name, executable('test_' + name, src, dependencies: test_util_dep),
@@ -47,6 +48,7 @@ cli_tests = {
   'seed': 'cli/seed.sh',
   'post': 'cli/post.sh',
   'run': 'cli/run.sh',
+  'run_target': 'cli/run_target.sh',
   'cli_case': 'cli/case.sh',
   'cli_case_channel': 'cli/case_channel.sh',
   'cli_case_flume': 'cli/case_flume.sh',

@@ -1,11 +1,13 @@
 /* lsph-run: the SPH solver stage. Reads a seeded file, runs it, writes the
  * same file plus /run (docs/solver.md). */
 #include <getopt.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "lsph/accuracy.h"
 #include "lsph/solver.h"
 #include "tool_common.h"
 
@@ -44,6 +46,12 @@ static void help(void) {
       "  -j, --threads N      OpenMP threads (default: all)\n"
       "  --dry-run            print particle counts, memory and an estimated wall\n"
       "                       time, and exit\n"
+      "  --target-error E     with --dry-run: the run-out error (relative, 0.05 for\n"
+      "                       5%%) that the validation ladder measured at this file's\n"
+      "                       resolution (particles across the release thickness),\n"
+      "                       whether that meets E, and the coarsest spacing that\n"
+      "                       does, with its estimated cost (exit 3 when this file\n"
+      "                       does not meet E, 4 when no spacing the ladder ran did)\n"
       "  -q, --quiet          no info messages\n"
       "\n"
       "Physics (defaults are the paper's):\n"
@@ -78,18 +86,87 @@ static void help(void) {
       "  --help, --version\n"
       "\n"
       "Exit status: 0 done, 1 data or run-time error (blow-up: the last good state\n"
-      "is kept in OUT), 2 usage error.\n"
+      "is kept in OUT), 2 usage error; with --target-error, 3 the file's spacing\n"
+      "does not meet E, 4 E is below what the validation ladder reached.\n"
       "\n"
       "Example:\n"
       "  lsph-dem2bnd dem.tif -s 7.5 | lsph-seed --release src.geojson --thickness 25 \\\n"
       "    --material shuicheng.toml | lsph-run --until-rest -o run.h5 && lsph-post run.h5\n");
 }
 
+/* 3 significant digits, rounded up or down */
+static double round3(double x, int up) {
+  if (!(x > 0)) return x;
+  double p = pow(10.0, floor(log10(x)) - 2);
+  return (up ? ceil(x / p - 1e-9) : floor(x / p + 1e-9)) * p;
+}
+
+/* --target-error: what the validation ladder backs at this file's
+ * resolution, and the coarsest resolution that meets the target
+ * (lsph/accuracy.h, docs/solver.md "Dry run"). Returns the exit status: 0
+ * met, 3 not met, 4 the target is below what the ladder reached. */
+static int target_report(double target, const lsph_run_summary *sum,
+                         const lsph_solver_controls *c) {
+  double n = sum->release_particles, dp = sum->dp, thick = n * dp;
+  double lo = lsph_accuracy_coarsest_measured(), hi = lsph_accuracy_finest_measured();
+  printf("release thickness:  %.3g particle%s across: %.4g m, the mean thickness normal to\n"
+         "                    the terrain under the fluid, over dp = %.4g m\n", n,
+         n == 1 ? "" : "s", thick, dp);
+  printf("accuracy basis:     %s\n"
+         "                    (docs/validation.md, case 4), measured at %.0f to %.0f particles\n"
+         "                    across the column height\n", lsph_accuracy_basis(), lo, hi);
+  lsph_accuracy_bound b = lsph_accuracy_bound_at(n);
+  if (b.range < 0)
+    printf("expected error:     unknown: %.3g particle%s across is coarser than the ladder\n"
+           "                    ran (%.0f)\n", n, n == 1 ? "" : "s", lo);
+  else
+    printf("expected error:     %.2f%%, the worst the ladder measured at this or a finer\n"
+           "                    resolution (%s at %.3g particles across%s)\n",
+           100 * b.error, b.series, b.at_particles,
+           b.range > 0 ? "; this file is finer than the ladder ran" : "");
+  int met = b.range >= 0 && b.error <= target;
+  double need = lsph_accuracy_particles_for(target);
+  printf("target error:       %.3g%%: %s\n", 100 * target,
+         met ? "met" : need > 0 ? "not met" : "not met, and below what the ladder reached");
+  if (need > 0) {
+    double n_new = round3(need, 1);
+    double dp_new = round3(thick / n_new, 0), ratio = dp / dp_new;
+    int limit = sum->dt0_limit;
+    double q = limit == LSPH_DT_VISCOUS ? 2 : limit == LSPH_DT_FORCE ? 0.5 : 1;
+    const char *lname = limit == LSPH_DT_VISCOUS ? "viscous" : limit == LSPH_DT_FORCE ? "force" : "CFL";
+    printf("coarsest meeting:   %.3g particles across, dp = %.4g m (%s)\n", n_new, dp_new,
+           ratio < 1 ? "coarser than this file's" : ratio > 1 ? "finer than this file's"
+                                                       : "this file's");
+    if (need <= lo * (1 + 1e-9))
+      printf("                    (the ladder ran nothing coarser: fewer may do, unknown)\n");
+    double wall = sum->est_seconds * pow(ratio, sum->dim + q);
+    char days[64] = "";
+    if (wall >= 86400) snprintf(days, sizeof days, " (%.3g days)", wall / 86400);
+    else if (wall >= 3600) snprintf(days, sizeof days, " (%.3g h)", wall / 3600);
+    printf("                    %.3g fluid particles, %.3g s estimated wall%s\n"
+           "                    (this file's x (dp/dp_new)^%g: particles ^%d, steps ^%g by\n"
+           "                    the first step's %s limit)\n",
+           sum->fluid * pow(ratio, sum->dim), wall, days, sum->dim + q, sum->dim, q, lname);
+  } else {
+    lsph_accuracy_bound f = lsph_accuracy_bound_at(hi);
+    printf("coarsest meeting:   none: the ladder's run-out errors came no lower than %.2f%%\n"
+           "                    (%s at %.3g particles across, the finest it ran);\n"
+           "                    a finer spacing is not promised to do better\n",
+           100 * f.error, f.series, f.at_particles);
+  }
+  if (c->kernel != LSPH_KERNEL_CUBIC || c->free_slip || c->rheology != LSPH_RHEO_CROSS)
+    printf("note:               the ladder's columns ran the cubic kernel, friction walls\n"
+           "                    and the Cross model; this run's options differ\n");
+  printf("caveat:             the ladder's columns are 2D, on a flat floor, of one sand:\n"
+         "                    on this terrain and material the error may differ\n");
+  return met ? 0 : need > 0 ? 3 : 4;
+}
+
 enum {
   O_TIME = 256, O_REST, O_REST_FRAC, O_REST_TIME, O_MAX_TIME, O_SNAP, O_SERIES, O_CKPT,
   O_CKPT_EVERY, O_RESUME, O_DRY, O_KERNEL, O_HF, O_RHEO, O_MU0, O_FLOOR, O_FREE, O_CFL,
   O_VISC, O_FORCE, O_C0, O_C0B, O_HMAX, O_ALPHA, O_BETA, O_DELTA, O_XI, O_GRAV, O_BAND, O_DTFLOOR,
-  O_PAIRING, O_VFORM, O_MAX_STEPS, O_HELP, O_VERSION
+  O_PAIRING, O_VFORM, O_MAX_STEPS, O_TARGET, O_HELP, O_VERSION
 };
 
 int main(int argc, char **argv) {
@@ -101,6 +178,7 @@ int main(int argc, char **argv) {
   rq.checkpoint_every = 600;
   const char *out = NULL;
   int have_time = 0, quiet = 0, physics = 0, ck_given = 0;
+  double target = 0; /* --target-error; 0: not asked */
   static const struct option opts[] = {
       {"output", required_argument, 0, 'o'}, {"threads", required_argument, 0, 'j'},
       {"quiet", no_argument, 0, 'q'}, {"time", required_argument, 0, O_TIME},
@@ -122,6 +200,7 @@ int main(int argc, char **argv) {
       {"pairing-limit", required_argument, 0, O_PAIRING},
       {"max-steps", required_argument, 0, O_MAX_STEPS},
       {"viscous-form", required_argument, 0, O_VFORM},
+      {"target-error", required_argument, 0, O_TARGET},
       {"help", no_argument, 0, O_HELP}, {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0}};
   int ch;
   opterr = 0;
@@ -218,6 +297,11 @@ int main(int argc, char **argv) {
       case O_MAX_STEPS: c.max_steps = tool_parse_long("--max-steps", optarg);
         if (c.max_steps < 1) tool_usage_error("--max-steps: must be at least 1");
         break;
+      case O_TARGET: target = tool_parse_double("--target-error", optarg);
+        if (!(target > 0))
+          tool_usage_error("--target-error: '%s' must be a positive relative error (0.05 for 5%%)",
+                           optarg);
+        break;
       case O_HELP: help(); return 0;
       case O_VERSION: tool_print_version(); return 0;
       default:
@@ -228,6 +312,7 @@ int main(int argc, char **argv) {
   if (have_time && c.until_rest) tool_usage_error("give --time or --until-rest, not both");
   if (!have_time && !c.until_rest && !c.max_steps)
     tool_usage_error("give --time S, --until-rest or --max-steps N");
+  if (target > 0 && !rq.dry_run) tool_usage_error("--target-error: only with --dry-run");
   if (rq.resume && physics)
     tool_usage_error("--resume: the physics controls come from %s; drop the physics options", rq.resume);
   const char *in = NULL;
@@ -272,6 +357,7 @@ int main(int argc, char **argv) {
            c.until_rest ? " (the --max-time cap)" : "");
     printf("estimated wall:     %.0f s (at the first step's time step and cost)\n",
            sum.est_seconds);
+    if (target > 0) return target_report(target, &sum, &c);
   }
   return tool_report(rc, &e);
 }

@@ -206,8 +206,8 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     s->mat[q].tan_phi = tan(mat->m[q].friction_angle_deg * M_PI / 180.0);
   }
   /* h_max: the larger of the mass's thickness and its fall height to the
-   * lowest surface boundary particle */
-  double fz0 = INFINITY, fz1 = -INFINITY, bz0 = INFINITY;
+   * lowest terrain within its reach (fall_height.c) */
+  double fz0 = INFINITY, fz1 = -INFINITY;
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (size_t i = 0; i < nf; i++) {
     double p[3] = {fin->x[i], dim == 2 ? 0.0 : fin->y[i], fin->z[i]};
@@ -229,9 +229,8 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
       if (p[a] < blo[a]) blo[a] = p[a];
       if (p[a] > bhi[a]) bhi[a] = p[a];
     }
-    if (bin->layer[i] == 0 && bin->z[i] < bz0) bz0 = bin->z[i];
   }
-  double thick = fz1 - fz0 + dp, fall = nb && isfinite(bz0) ? fz1 - bz0 : 0.0;
+  double thick = fz1 - fz0 + dp, fall = sph_fall_height(dim, bin, fin, mat);
   s->h_max = c->h_max > 0 ? c->h_max : (fall > thick ? fall : thick);
   s->c0 = c->c0 > 0 ? c->c0 : c->c0_beta * sqrt(s->gravity * s->h_max);
   if (!(s->c0 > 0))

@@ -10,6 +10,7 @@
 
 #include "checkpoint.h"
 #include "controls_io.h"
+#include "lsph/accuracy.h"
 #include "lsph/pipefile.h"
 #include "series.h"
 #include "state.h"
@@ -203,6 +204,11 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   lsph_meta_free(&meta);
   sum->fluid = fl.n;
   sum->boundary = b.n;
+  sum->dim = dim;
+  sum->dp = r.dp;
+  if (!rc && rq->dry_run)
+    sum->release_particles =
+        lsph_release_particles_across(&fl, &b, dim, r.dp, sum->release_normal);
   lsph_boundary_free(&b);
   lsph_fluid_free(&fl);
   lsph_materials_free(&mat);
@@ -230,6 +236,7 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
     return rc;
   }
   sum->dt0 = st.dt;
+  sum->dt0_limit = st.dt_limit;
   sum->active_boundary = st.active_boundary;
   double end = r.c.until_rest ? r.c.max_time : r.c.end_time;
   if (rq->dry_run) {

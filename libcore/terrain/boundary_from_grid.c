@@ -271,6 +271,8 @@ static void column_advance(const metric_surface *m, const frame *f, double u,
   col->done = 1;
 }
 
+/* A particle at (u, v) where g has terrain and the region admits it; its
+ * normal from the grid g was cut from (the real terrain past g's edges). */
 static int place(const lsph_grid *g, const frame *f,
                  const lsph_terrain_options *o, double u, double v, plist *out) {
   double x, y;
@@ -278,7 +280,7 @@ static int place(const lsph_grid *g, const frame *f,
   double z = lsph_grid_sample(g, x, y);
   if (isnan(z) || !lsph_terrain_in_region(o, x, y)) return 0;
   double q[6] = {x, y, z, 0, 0, 1};
-  lsph_grid_normal(g, x, y, q + 3);
+  lsph_grid_normal(o->frame_grid ? o->frame_grid : g, x, y, q + 3);
   return plist_push(out, q);
 }
 
@@ -374,16 +376,19 @@ int lsph_boundary_from_grid(const lsph_grid *g, const lsph_terrain_options *o,
   lsph_logf(lg, LSPH_LOG_INFO, "surface area %.6g m^2: about %.0f particles in "
             "%d layer%s", area, estimate, layers, layers > 1 ? "s" : "");
 
-  /* the plan frame and its extent over the grid's hull of cell centres */
-  double phi = frame_angle(g);
+  /* the plan frame (from the grid g was cut from, if any) and its extent
+     over g's hull of cell centres and the frame's centre, where the rows
+     start */
+  const lsph_grid *fg = o->frame_grid ? o->frame_grid : g;
+  double phi = frame_angle(fg);
   frame f;
-  double x0 = g->gt[0] + 0.5 * g->gt[1], x1 = g->gt[0] + (g->nx - 0.5) * g->gt[1];
-  double y0 = g->gt[3] + 0.5 * g->gt[5], y1 = g->gt[3] + (g->ny - 0.5) * g->gt[5];
-  f.xc = 0.5 * (x0 + x1);
-  f.yc = 0.5 * (y0 + y1);
+  f.xc = 0.5 * ((fg->gt[0] + 0.5 * fg->gt[1]) + (fg->gt[0] + (fg->nx - 0.5) * fg->gt[1]));
+  f.yc = 0.5 * ((fg->gt[3] + 0.5 * fg->gt[5]) + (fg->gt[3] + (fg->ny - 0.5) * fg->gt[5]));
   f.cs = phi == 0.0 ? 1.0 : cos(phi);
   f.sn = phi == 0.0 ? 0.0 : sin(phi);
-  double umin = INFINITY, umax = -INFINITY, vmin = INFINITY, vmax = -INFINITY;
+  double x0 = g->gt[0] + 0.5 * g->gt[1], x1 = g->gt[0] + (g->nx - 0.5) * g->gt[1];
+  double y0 = g->gt[3] + 0.5 * g->gt[5], y1 = g->gt[3] + (g->ny - 0.5) * g->gt[5];
+  double umin = 0.0, umax = 0.0, vmin = 0.0, vmax = 0.0;
   const double cxs[4] = {x0, x1, x1, x0}, cys[4] = {y0, y0, y1, y1};
   for (int i = 0; i < 4; i++) {
     double dx = cxs[i] - f.xc, dy = cys[i] - f.yc;
@@ -411,7 +416,7 @@ int lsph_boundary_from_grid(const lsph_grid *g, const lsph_terrain_options *o,
   plist surf;
   memset(&surf, 0, sizeof surf);
   int rc = LSPH_OK, fail = 0;
-  if (!cols || !vr || !zr || surface_make(g, &ms)) {
+  if (!cols || !vr || !zr || surface_make(fg, &ms)) {
     rc = lsph_fail(e, LSPH_ENOMEM, "terrain: out of memory");
     goto done;
   }

@@ -101,6 +101,7 @@ int lsph_dem2bnd(const lsph_dem2bnd_options *o, const lsph_log *lg,
   lsph_polygons clip, release;
   lsph_reach_info reach;
   lsph_boundary b;
+  lsph_grid cut; /* the clipped or reach-cut copy of the DEM */
   lsph_profile prof;
   lsph_file *file = NULL;
   double *pv = NULL;
@@ -109,6 +110,7 @@ int lsph_dem2bnd(const lsph_dem2bnd_options *o, const lsph_log *lg,
   memset(&release, 0, sizeof release);
   memset(&reach, 0, sizeof reach);
   memset(&b, 0, sizeof b);
+  memset(&cut, 0, sizeof cut);
   memset(&prof, 0, sizeof prof);
   lsph_meta meta;
   memset(&meta, 0, sizeof meta);
@@ -117,6 +119,11 @@ int lsph_dem2bnd(const lsph_dem2bnd_options *o, const lsph_log *lg,
                          {o->window[0], o->window[1], o->window[2], o->window[3]}};
   if ((rc = lsph_dem_read(o->dem, &rq, &dem, lg, e))) goto done;
   const char *dem_name = strcmp(o->dem, "-") ? o->dem : "stdin";
+  /* the DEM as read (after the window) stays whole: the boundary rows are
+     laid in its frame, so that the clip and the reach, which cut the grid
+     the particles are placed on, leave the particles where they have
+     terrain as they were (lsph_terrain_options.frame_grid) */
+  const lsph_grid *whole = &dem.grid;
   lsph_grid *g = &dem.grid;
   double cell = fmin(fabs(g->gt[1]), fabs(g->gt[5]));
 
@@ -127,15 +134,13 @@ int lsph_dem2bnd(const lsph_dem2bnd_options *o, const lsph_log *lg,
     lsph_polygons_bounds(&clip, cb);
     double rect[4] = {cb[0] - 2 * cell, cb[1] - 2 * cell, cb[2] + 2 * cell,
                       cb[3] + 2 * cell};
-    lsph_grid cropped;
     lsph_error ce;
-    if (lsph_grid_crop(g, rect, &cropped, &ce)) {
+    if (lsph_grid_crop(whole, rect, &cut, &ce)) {
       rc = lsph_fail(e, LSPH_EDATA, "%s: the polygon lies outside the DEM",
                      o->clip);
       goto done;
     }
-    lsph_grid_free(g);
-    *g = cropped;
+    g = &cut;
   }
 
   lsph_terrain_options to;
@@ -146,11 +151,18 @@ int lsph_dem2bnd(const lsph_dem2bnd_options *o, const lsph_log *lg,
   to.footprint = &dem.footprint;
   to.clip = o->clip ? &clip : NULL;
   to.max_bytes = o->max_bytes;
+  to.frame_grid = whole;
 
   int dim = o->profile ? 2 : 3;
   size_t nodata = 0;
   if (dim == 3) {
     nodata = lsph_grid_count_nodata(g, &to);
+    if (o->reach && g == whole) { /* the reach cuts a copy */
+      double all[4] = {whole->gt[0], whole->gt[3] + whole->ny * whole->gt[5],
+                       whole->gt[0] + whole->nx * whole->gt[1], whole->gt[3]};
+      if ((rc = lsph_grid_crop(whole, all, &cut, e))) goto done;
+      g = &cut;
+    }
     if (o->reach && (rc = apply_reach(o, g, &to, &release, &reach, lg, e))) goto done;
     size_t valid = 0;
     double zmin = region_min_z(g, &to, &valid);
@@ -264,6 +276,7 @@ done:
   lsph_boundary_free(&b);
   lsph_polygons_free(&clip);
   lsph_polygons_free(&release);
+  lsph_grid_free(&cut);
   lsph_dem_free(&dem);
   return rc;
 }

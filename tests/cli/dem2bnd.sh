@@ -114,6 +114,37 @@ grep -q "^dem2bnd: reach: 8000 m^3 released, H/L 1.000 .* energy line at 0.500 (
   && pass "reach reported" || fail "reach line: $(cat "$T/err")"
 h5dump -a /terrain/reach "$T/reach.h5" | grep -q '(0): 1, 0.5,' && pass "reach attribute" \
   || fail "reach attribute: $(h5dump -a /terrain/reach "$T/reach.h5")"
+# the reach leaves the model as it was: every particle it keeps is where the
+# whole DEM puts one (the rows are laid in the whole grid's frame, which is
+# turned here, the plane dipping obliquely to the grid), with the same
+# normal, and the run sizes c0 on the same fall height (the lowest terrain
+# within the energy line, not the lowest built)
+"$B" "$T/plane.tif" -s 5 -q -o "$T/whole.h5"
+/usr/bin/python3 - "$T/reach.h5" "$T/whole.h5" > "$T/sub" 2>&1 <<'PY'
+import sys, h5py, numpy as np
+def surface(path):
+    f = h5py.File(path, "r")
+    keep = f["/boundary/layer"][:] == 0
+    x = f["/boundary/position"][:][keep] + f.attrs["origin"]
+    return np.round(np.hstack([x, f["/boundary/normal"][:][keep]]), 6)
+r, w = surface(sys.argv[1]), surface(sys.argv[2])
+whole = {tuple(row) for row in w}
+missing = sum(tuple(row) not in whole for row in r)
+print(len(r), len(w), missing)
+PY
+read -r nsub nwhole nmiss < "$T/sub"
+[ "${nmiss:-x}" = 0 ] && [ "${nsub:-0}" -gt 0 ] && [ "$nsub" -lt "$nwhole" ] \
+  && pass "reach particles are the whole DEM's ($nsub of $nwhole)" \
+  || fail "reach particles not the whole DEM's: $(cat "$T/sub")"
+S="$LSPH_BUILD/tools/lsph-seed"; R="$LSPH_BUILD/tools/lsph-run"
+for t in reach whole; do
+  "$S" "$T/$t.h5" -q --release "$T/top.geojson" --thickness 5 --density 2000 --viscosity 10 \
+    --cohesion 0 --friction-angle 30 -o "$T/$t.seed.h5" \
+    && "$R" "$T/$t.seed.h5" --time 1 --dry-run -j 1 2>&1 | grep -o 'h_max [0-9.]* m' > "$T/$t.hmax"
+done
+[ -s "$T/reach.hmax" ] && cmp -s "$T/reach.hmax" "$T/whole.hmax" \
+  && pass "reach and whole DEM: the same $(cat "$T/reach.hmax")" \
+  || fail "fall height differs: reach '$(cat "$T/reach.hmax")', whole '$(cat "$T/whole.hmax")'"
 "$B" "$T/plane.tif" -s 4 --profile 500020,4000020,500380,4000280 -o "$T/prof.h5" -q; rc=$?
 d2=$(h5dump -a /dim "$T/prof.h5" | grep -o '(0): [0-9]*' | awk '{print $2}')
 [ $rc -eq 0 ] && [ "$d2" = 2 ] && h5dump -H "$T/prof.h5" | grep -q '"s"' && pass "profile dim 2" \

@@ -135,6 +135,12 @@ typedef struct lsph_run_summary {
   double memory_bytes;
   double h, c0, h_max, dt0;
   double est_steps, est_seconds; /* dry run: estimated steps and wall time */
+  int dim;                  /* 2 or 3 */
+  double dp;                /* m, the file's particle spacing */
+  int dt0_limit;            /* enum lsph_dt_limit of the first step */
+  /* dry run: the release's mean thickness normal to the terrain, in
+   * particles (lsph_release_particles_across), and that normal */
+  double release_particles, release_normal[3];
   double end_time;
   long steps;
   char status[256];         /* completed, rest, or the guard message */

@@ -40,6 +40,11 @@ typedef struct lsph_terrain_options {
   /* refuse when the estimated particle memory exceeds this many bytes;
      0: half the physical memory */
   double max_bytes;
+  /* the grid the terrain was cut from (NULL: the terrain's own grid): the
+     rows' plan frame (its angle and centre) and the arc lengths that space
+     them are taken over it, so that a cut of a grid (the clip, the reach)
+     gets the same particles as the whole grid wherever it has terrain */
+  const lsph_grid *frame_grid;
 } lsph_terrain_options;
 
 /* 1 when map (x, y) is inside the footprint and the clip of o. */
