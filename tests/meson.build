@@ -49,6 +49,7 @@ cli_tests = {
   'post': 'cli/post.sh',
   'run': 'cli/run.sh',
   'run_target': 'cli/run_target.sh',
+  'run_rest': 'cli/run_rest.sh',
   'cli_case': 'cli/case.sh',
   'cli_case_channel': 'cli/case_channel.sh',
   'cli_case_flume': 'cli/case_flume.sh',

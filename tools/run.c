@@ -37,6 +37,10 @@ static void help(void) {
       "                       --until-rest: whichever comes first)\n"
       "  --snapshot-every S   write a snapshot every S simulated seconds (none)\n"
       "  --series-every S     record the time series every S seconds (every step)\n"
+      "  --freeze-speed V     m/s: hold at rest, and skip the sums of, a particle\n"
+      "                       whose neighbourhood has stayed slower than V for\n"
+      "                       --rest-time, until a neighbour moves (the rest\n"
+      "                       economy; default 0: off; docs/economies.md)\n"
       "  -o, --output OUT     the run file\n"
       "  --checkpoint FILE    where checkpoints go (default OUT.ckpt for a file OUT);\n"
       "                       one is also written on SIGINT/SIGTERM\n"
@@ -166,7 +170,7 @@ enum {
   O_TIME = 256, O_REST, O_REST_FRAC, O_REST_TIME, O_MAX_TIME, O_SNAP, O_SERIES, O_CKPT,
   O_CKPT_EVERY, O_RESUME, O_DRY, O_KERNEL, O_HF, O_RHEO, O_MU0, O_FLOOR, O_FREE, O_CFL,
   O_VISC, O_FORCE, O_C0, O_C0B, O_HMAX, O_ALPHA, O_BETA, O_DELTA, O_XI, O_GRAV, O_BAND, O_DTFLOOR,
-  O_PAIRING, O_VFORM, O_MAX_STEPS, O_TARGET, O_HELP, O_VERSION
+  O_PAIRING, O_VFORM, O_MAX_STEPS, O_TARGET, O_FREEZE, O_HELP, O_VERSION
 };
 
 int main(int argc, char **argv) {
@@ -198,6 +202,7 @@ int main(int argc, char **argv) {
       {"gravity", required_argument, 0, O_GRAV}, {"density-band", required_argument, 0, O_BAND},
       {"dt-floor", required_argument, 0, O_DTFLOOR},
       {"pairing-limit", required_argument, 0, O_PAIRING},
+      {"freeze-speed", required_argument, 0, O_FREEZE},
       {"max-steps", required_argument, 0, O_MAX_STEPS},
       {"viscous-form", required_argument, 0, O_VFORM},
       {"target-error", required_argument, 0, O_TARGET},
@@ -293,6 +298,10 @@ int main(int argc, char **argv) {
         if (!strcmp(optarg, "stress")) c.viscous_form = LSPH_VISCOUS_STRESS;
         else if (!strcmp(optarg, "morris")) c.viscous_form = LSPH_VISCOUS_MORRIS;
         else tool_usage_error("--viscous-form: '%s' is not stress or morris", optarg);
+        break;
+      case O_FREEZE: c.freeze_speed = tool_parse_double("--freeze-speed", optarg);
+        if (!(c.freeze_speed >= 0 && isfinite(c.freeze_speed)))
+          tool_usage_error("--freeze-speed: must be a speed >= 0");
         break;
       case O_MAX_STEPS: c.max_steps = tool_parse_long("--max-steps", optarg);
         if (c.max_steps < 1) tool_usage_error("--max-steps: must be at least 1");

@@ -6,7 +6,7 @@
 #define CONTROLS_F64(X)                                                          \
   X(h_factor) X(mu0_ratio) X(shear_floor) X(cfl) X(viscous_factor) X(force_factor) \
   X(c0) X(c0_beta) X(h_max) X(alpha_pi) X(beta_pi) X(delta_xi) X(delta_eps)      \
-  X(gravity) X(density_band) X(dt_floor) X(pairing_limit) X(end_time)            \
+  X(gravity) X(density_band) X(dt_floor) X(pairing_limit) X(freeze_speed) X(end_time) \
   X(rest_fraction) X(rest_time) X(max_time) X(snapshot_every) X(series_every)
 #define CONTROLS_INT(X)                                                          \
   X(kernel) X(rheology) X(free_slip) X(delta_form) X(viscous_form)               \
@@ -32,7 +32,8 @@ int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *
 /* Controls that run files written before them lack: the caller's value
  * (the default) stands, so that older runs can be resumed. */
 static int added_later(const char *name) {
-  static const char *later[] = {"dt_floor", "pairing_limit", "viscous_form", "max_steps"};
+  static const char *later[] = {"dt_floor", "pairing_limit", "viscous_form", "max_steps",
+                                "freeze_speed"};
   for (size_t k = 0; k < sizeof later / sizeof *later; k++)
     if (!strcmp(name, later[k])) return 1;
   return 0;

@@ -80,6 +80,7 @@ void sph_fluid_gradients(lsph_sim *s) {
   const int model = s->c.rheology;
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t i = 0; i < f->n; i++) {
+    if (f->frozen[i]) continue; /* held at rest: its values stand (rest.c) */
     const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
     const double vi[3] = {f->vx[i], f->vy[i], f->vz[i]};
     const double ri = f->rho[i];
@@ -192,6 +193,10 @@ void sph_fluid_rates(lsph_sim *s) {
     if (s->mat[q].mu_b > 0) viscous = 1;
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t i = 0; i < f->n; i++) {
+    if (f->frozen[i]) { /* held at rest (rest.c) */
+      f->ax[i] = f->ay[i] = f->az[i] = f->drho[i] = 0.0;
+      continue;
+    }
     const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
     const double vi[3] = {f->vx[i], f->vy[i], f->vz[i]};
     const double ri = f->rho[i];

@@ -77,6 +77,7 @@ void sph_reorder(lsph_sim *s) {
   PERMUTE_D(rho); PERMUTE_D(m);
   PERMUTE_D(x0); PERMUTE_D(y0); PERMUTE_D(z0);
   PERMUTE_D(vx0); PERMUTE_D(vy0); PERMUTE_D(vz0); PERMUTE_D(rho_0);
+  PERMUTE_D(still);
 #undef PERMUTE_D
   int64_t *ti = (int64_t *)tmp;
   for (size_t k = 0; k < n; k++) ti[k] = f->id[ord[k]];
@@ -84,6 +85,9 @@ void sph_reorder(lsph_sim *s) {
   int32_t *tm = (int32_t *)tmp;
   for (size_t k = 0; k < n; k++) tm[k] = f->mat[ord[k]];
   memcpy(f->mat, tm, n * sizeof *tm);
+  uint8_t *tb = (uint8_t *)tmp;
+  for (size_t k = 0; k < n; k++) tb[k] = f->frozen[ord[k]];
+  memcpy(f->frozen, tb, n);
   s->evaluated = 0;
   s->pairs.valid = 0;
 }

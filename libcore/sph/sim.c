@@ -50,6 +50,9 @@ static void fluid_free(sph_fluid_state *f) {
   for (size_t k = 0; k < sizeof d / sizeof *d; k++) free(*d[k]);
   free(f->mat);
   free(f->id);
+  free(f->frozen);
+  free(f->moving);
+  free(f->still);
   memset(f, 0, sizeof *f);
 }
 
@@ -63,6 +66,9 @@ static int fluid_alloc(sph_fluid_state *f, size_t n) {
     if (!(*d[k] = calloc(m, sizeof(double)))) bad = 1;
   if (!(f->mat = calloc(m, sizeof *f->mat))) bad = 1;
   if (!(f->id = calloc(m, sizeof *f->id))) bad = 1;
+  if (!(f->frozen = calloc(m, 1)) || !(f->moving = calloc(m, 1)) ||
+      !(f->still = calloc(m, sizeof *f->still)))
+    bad = 1;
   if (bad) fluid_free(f);
   return bad ? -1 : 0;
 }
@@ -118,6 +124,8 @@ int sph_cells_bin(lsph_sim *s, lsph_error *e) {
 int sph_evaluate(lsph_sim *s, int record, lsph_error *e) {
   int rc = sph_pairs_update(s, e);
   if (rc) return rc;
+  s->evals_total += (double)s->f.n;
+  s->evals_skipped += (double)s->frozen;
   sph_fluid_pressure(s);
   sph_wall_extrapolate(s);
   sph_fluid_gradients(s);
@@ -352,7 +360,10 @@ static int prepare(lsph_sim *s, lsph_error *e) {
 int lsph_sim_step(lsph_sim *s, lsph_error *e) {
   int rc = prepare(s, e);
   if (rc) return rc;
-  return sph_integrate(s, s->dt, e);
+  rc = sph_integrate(s, s->dt, e);
+  if (rc) return rc;
+  sph_rest_update(s);
+  return LSPH_OK;
 }
 
 int lsph_sim_advance_to(lsph_sim *s, double t, lsph_error *e) {
@@ -451,6 +462,8 @@ int lsph_sim_stats_get(lsph_sim *s, lsph_sim_stats *st, lsph_error *e) {
   st->paired_share = f->n ? (double)paired / (double)f->n : 0.0;
   st->closest_pair_m = f->n ? sqrt(f->near2[closest]) : INFINITY;
   st->closest_particle = f->n ? (long)f->id[closest] : -1;
+  st->frozen = s->frozen;
+  st->frozen_share = s->evals_total > 0 ? s->evals_skipped / s->evals_total : 0.0;
   return LSPH_OK;
 }
 

@@ -89,6 +89,10 @@ static int write_run(run_ctx *r, const char *status, int final, lsph_error *e) {
       (rc = lsph_file_set_attr_f64(r->f, "/run", "h_max_used", 1, &r->s->h_max, e)) ||
       (rc = lsph_file_set_attr_f64(r->f, "/run", "travel_direction", 3, r->s->direction, e)))
     return rc;
+  double skipped = r->s->evals_total > 0 ? r->s->evals_skipped / r->s->evals_total : 0.0;
+  if (r->c.freeze_speed > 0 &&
+      (rc = lsph_file_set_attr_f64(r->f, "/run", "rest_skipped_share", 1, &skipped, e)))
+    return rc;
   if (final) {
     lsph_file_remove(r->f, "/run/final", e);
     if ((rc = write_state(r, "/run/final", 0, t, e))) return rc;
@@ -179,6 +183,7 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
     r.c.rest_time = cin->rest_time;
     r.c.max_time = cin->max_time;
     r.c.max_steps = cin->max_steps;
+    r.c.freeze_speed = cin->freeze_speed;
     r.c.snapshot_every = cin->snapshot_every;
     r.c.series_every = cin->series_every;
   }
@@ -424,6 +429,10 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   lsph_logf(lg, LSPH_LOG_INFO,
             "%s after %ld steps at t = %.6g s (%.1f s wall; neighbour lists built %ld times)",
             status, s->steps, s->time, wall_now() - wall0, builds);
+  if (r.c.freeze_speed > 0)
+    lsph_logf(lg, LSPH_LOG_INFO, "rest economy: %.1f%% of the particle-evaluations skipped, "
+              "%zu particles held at rest at the end", 100.0 * s->evals_skipped /
+              (s->evals_total > 0 ? s->evals_total : 1.0), s->frozen);
   if ((rc = write_run(&r, status, 1, e)) || (rc = save(&r, out, e))) {
     free_ctx(&r);
     return rc;

@@ -36,6 +36,10 @@ typedef struct sph_fluid_state {
    * the pair loops do not divide: m/rho, p/rho^2, c, tau/rho^2 */
   double *vol, *p_rho2, *sound;
   double *tau_rho2[T_N];
+  /* the rest economy (rest.c): held at rest, steps its neighbourhood has
+   * been still, and this step's "moving" mark */
+  uint8_t *frozen, *moving;
+  double *still;      /* s */
 } sph_fluid_state;
 
 typedef struct sph_boundary_state {
@@ -77,6 +81,10 @@ struct lsph_sim {
   double *scratch;
   /* maxima of the last evaluation for the time step */
   double max_c, max_v, max_nu, max_a;
+  /* the rest economy: particles held now; particle-evaluations skipped and
+   * done in all */
+  size_t frozen;
+  double evals_skipped, evals_total;
 };
 
 /* sim.c */
@@ -93,6 +101,9 @@ void sph_wall_obstacle_force(lsph_sim *s, double out[3]);
  * its energy-line reach (or the lowest wall), m; 0 without boundary */
 double sph_fall_height(int dim, const lsph_boundary *b, const lsph_fluid *f,
                        const lsph_materials *mat);
+/* rest.c: after a step, hold at rest the particles whose neighbourhood has
+ * been still long enough and release those next to one that moves */
+void sph_rest_update(lsph_sim *s);
 /* timestep.c */
 double sph_time_step(lsph_sim *s, int *limit);
 /* integrate.c */

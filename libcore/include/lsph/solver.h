@@ -54,6 +54,11 @@ typedef struct lsph_solver_controls {
                            closer than dp/4 to a fluid neighbour (0: never, the
                            default; lsph_run_file warns above 10% either way) */
   int reorder_every;    /* steps between sorting particles by cell (20) */
+  double freeze_speed;  /* m/s: a particle whose fluid neighbourhood has been
+                           slower than this for rest_time is held
+                           at rest and its sums skipped until a neighbour moves
+                           (the rest economy, docs/economies.md; 0: off, the
+                           default) */
   /* stopping and output */
   double end_time;      /* s, --time (0: none) */
   int until_rest;       /* stop when at rest (see docs/solver.md) */
@@ -105,6 +110,8 @@ typedef struct lsph_sim_stats {
    * and the particle (its row) with the closest neighbour, at that distance */
   double paired_share, closest_pair_m;
   long closest_particle;
+  size_t frozen;           /* fluid particles held at rest (freeze_speed) */
+  double frozen_share;     /* particle-evaluations skipped so far, share */
 } lsph_sim_stats;
 
 /* Statistics of the current state (evaluates it if needed). */
