@@ -10,7 +10,9 @@
  * convex hull of the fluid particles (0 inside). Terrain beyond the cone
  * cannot be fallen to, so building it or not (a window, a clip, the reach)
  * leaves the fall height, and with it c0, as it was. Walls and obstacles
- * (the validation tanks and flumes) count wherever they are. */
+ * (the validation tanks and flumes) count wherever they are, and so does
+ * all terrain in 2D: a profile's mass has an area, not the volume the
+ * relation needs, and the profile is the path the user chose. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -91,7 +93,7 @@ double sph_fall_height(int dim, const lsph_boundary *b, const lsph_fluid *f,
   double zlow = INFINITY;
   for (size_t j = 0; j < b->n; j++) {
     if (b->layer[j] != 0 || !(b->z[j] < zlow)) continue;
-    if (b->kind[j] == LSPH_BND_TERRAIN && m > 0) {
+    if (dim == 3 && b->kind[j] == LSPH_BND_TERRAIN && m > 0) {
       plan_point q = {b->x[j], dim == 2 ? 0.0 : b->y[j]};
       /* the distance to the mass's bounding box first: never more */
       double bx = fmax(fmax(lo[0] - q.x, q.x - hi[0]), 0.0);

@@ -36,8 +36,8 @@ typedef struct sph_fluid_state {
    * the pair loops do not divide: m/rho, p/rho^2, c, tau/rho^2 */
   double *vol, *p_rho2, *sound;
   double *tau_rho2[T_N];
-  /* the rest economy (rest.c): held at rest, steps its neighbourhood has
-   * been still, and this step's "moving" mark */
+  /* the rest economy (rest.c): held at rest, how long its neighbourhood
+   * has been still, and this step's "moving" mark */
   uint8_t *frozen, *moving;
   double *still;      /* s */
 } sph_fluid_state;
