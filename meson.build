@@ -24,6 +24,11 @@ add_project_arguments('-DLSPH_VERSION="@0@"'.format(meson.project_version()),
   language: ['c', 'cpp'])
 add_project_arguments(cc.get_supported_arguments(['-Wno-unused-parameter']),
   language: 'c')
+# sqrt and the like need not set errno (nothing reads it after a math call):
+# without this a sqrt in a loop is a possible library call, and the solver's
+# pair loops (libcore/sph/forces.c) cannot be vectorised.
+add_project_arguments(cc.get_supported_arguments(['-fno-math-errno']),
+  language: ['c', 'cpp'])
 if get_option('native')
   add_project_arguments(cc.get_supported_arguments(['-march=native']),
     language: ['c', 'cpp'])

@@ -12,8 +12,22 @@
  *     neighbour (for the pairing guard);
  *  3. the rates: continuity with delta-SPH (eqs 7-8) and momentum (eqs 9-10,
  *     23-24, or with --viscous-form morris the viscous part as Morris et al.
- *     1997's Laplacian with mu_eff) with gravity. */
+ *     1997's Laplacian with mu_eff) with gravity.
+ * The pair loops over fluid neighbours (both passes) and over boundary
+ * neighbours (pass 2) are SIMD loops; the rates' boundary loop is scalar. */
+/* Generic tuning for this file: with the tuning -march=native picks on the
+ * development machine (znver3 with GCC 12) the compiler uses the hardware
+ * gather instructions for the loads by index in the SIMD pair loops, and
+ * those are slower there than scalar loads put into vectors (a stand-alone
+ * loop like the gradient pass's: 3.8 against 2.5 ns a pair, CPU time;
+ * docs/performance.md). */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC target("tune=generic")
+#endif
+
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "eos.h"
 #include "rheology.h"
@@ -67,80 +81,217 @@ static void renormalise(int dim, double M[3][3], const double r[3], double g[3])
     g[i] = (inv[i][0] * r[0] + inv[i][1] * r[1] + inv[i][2] * r[2]) / det;
 }
 
-void sph_fluid_gradients(lsph_sim *s) {
+/* The pair loops below are written for SIMD over the neighbours of one
+ * particle (`omp simd` with the sums as reductions into scalars): no
+ * branches in a pair's arithmetic (selects instead), the options that differ
+ * per run fixed by the callers as constants (these functions are inlined into
+ * one copy per combination), and a pair outside the support (F = 0, a pair
+ * of the lists' skin) made to add exactly nothing by selecting its terms to
+ * 0, not by multiplying with F, so that no inf or NaN of a far pair gets in.
+ * The lanes' partial sums are added in a fixed order: a sum depends on the
+ * list only, not on the thread count. */
+#define SPH_INLINE static inline __attribute__((always_inline))
+
+/* The pair loops take a list in chunks of CHUNK entries (a multiple of
+ * SPH_PAIRS_BLOCK) whose indices are first widened to 64 bits: with no
+ * 32-bit values in it, a loop is vectorised 8 doubles wide (with the 32-bit
+ * indices GCC takes 16 pairs at a time and runs out of registers). */
+#define CHUNK 64
+
+/* Lanes k..k+7 of the buffers nb[f][.] (f < 8) from the packed rows of the
+ * 8 neighbours j[0..7] (pack + stride j: a 64-byte line of sph_pairs.pack_f
+ * or pack_r): 8 row loads and a transposition
+ * of the 8x8 block, where the compiler has vector extensions; else copies. */
+#if defined(__GNUC__) && !defined(__clang__)
+typedef double v8d __attribute__((vector_size(64)));
+typedef long long v8i __attribute__((vector_size(64)));
+static inline void load_block(const double *pack, int stride, const uint32_t *j,
+                              double nb[8][CHUNK], int k) {
+  v8d r[8], t[8], u[8], o[8];
+  for (int l = 0; l < 8; l++) memcpy(&r[l], pack + stride * (size_t)j[l], sizeof r[l]);
+  for (int q = 0; q < 4; q++) { /* t[2q]: r[2q], r[2q+1] interleaved, even and odd */
+    t[2 * q] = __builtin_shuffle(r[2 * q], r[2 * q + 1], (v8i){0, 8, 2, 10, 4, 12, 6, 14});
+    t[2 * q + 1] = __builtin_shuffle(r[2 * q], r[2 * q + 1], (v8i){1, 9, 3, 11, 5, 13, 7, 15});
+  }
+  for (int q = 0; q < 2; q++) {
+    const int a = 4 * q;
+    u[a] = __builtin_shuffle(t[a], t[a + 2], (v8i){0, 1, 8, 9, 4, 5, 12, 13});
+    u[a + 1] = __builtin_shuffle(t[a + 1], t[a + 3], (v8i){0, 1, 8, 9, 4, 5, 12, 13});
+    u[a + 2] = __builtin_shuffle(t[a], t[a + 2], (v8i){2, 3, 10, 11, 6, 7, 14, 15});
+    u[a + 3] = __builtin_shuffle(t[a + 1], t[a + 3], (v8i){2, 3, 10, 11, 6, 7, 14, 15});
+  }
+  for (int f = 0; f < 4; f++) {
+    o[f] = __builtin_shuffle(u[f], u[f + 4], (v8i){0, 1, 2, 3, 8, 9, 10, 11});
+    o[f + 4] = __builtin_shuffle(u[f], u[f + 4], (v8i){4, 5, 6, 7, 12, 13, 14, 15});
+  }
+  for (int f = 0; f < 8; f++) memcpy(&nb[f][k], &o[f], sizeof o[f]);
+}
+#else
+static inline void load_block(const double *pack, int stride, const uint32_t *j,
+                              double nb[8][CHUNK], int k) {
+  for (int l = 0; l < 8; l++)
+    for (int f = 0; f < 8; f++) nb[f][k + l] = pack[stride * (size_t)j[l] + f];
+}
+#endif
+
+/* All bits set where cond holds, none elsewhere. */
+static inline uint64_t lane_mask(int cond) { return (uint64_t)0 - (uint64_t)(cond != 0); }
+
+/* x where the mask is set, +0 elsewhere (whatever x is, inf or NaN
+ * included): the select of a pair's term, as bits, so that the compiler
+ * keeps the loads of x unconditional (a load under a condition becomes a
+ * masked load, which the SIMD loops cannot take). */
+static inline double keep(double x, uint64_t mask) {
+  uint64_t u;
+  memcpy(&u, &x, sizeof u);
+  u &= mask;
+  memcpy(&x, &u, sizeof x);
+  return x;
+}
+
+/* Sums of the gradient pass of fluid particle i: the symmetric part of the
+ * velocity gradient, G + G^T (fluid and friction walls), and with Marrone's
+ * delta-SPH the density gradient gr and the symmetric renormalisation matrix
+ * M; the squared distance to the nearest fluid neighbour. The loops run over
+ * the padded lists (pairs.h) in blocks, one pair a lane; a pad gets F = 0. */
+SPH_INLINE void gradient_sums(lsph_sim *s, size_t i, const int kernel, const int marrone,
+                              double S[3][3], double M[3][3], double gr[3], double *near2_out) {
   sph_fluid_state *f = &s->f;
   const sph_boundary_state *b = &s->b;
   sph_pairs *P = &s->pairs;
-  const sph_kernel *k = &s->k;
-  const double sup2 = k->support2;
+  const sph_kernel kc = s->k, *k = &kc; /* a copy: no store in the loops can alias it */
+  const int wall_shear = !s->c.free_slip;
+  const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
+  const double vxi = f->vx[i], vyi = f->vy[i], vzi = f->vz[i];
+  const double ri = f->rho[i];
+  double s00 = 0, s01 = 0, s02 = 0, s11 = 0, s12 = 0, s22 = 0;
+  double m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
+  double gr0 = 0, gr1 = 0, gr2 = 0;
+  double near2 = INFINITY;
+  const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
+  double *fF = P->ff_f + i * (size_t)P->slots_ff;
+  const int nff = P->ff_n[i], eff = sph_pairs_padded(nff);
+  const int64_t nff64 = nff;
+  const double *pack = P->pack_f;
+  for (int c0 = 0; c0 < eff; c0 += CHUNK) {
+    const int cn = eff - c0 < CHUNK ? eff - c0 : CHUNK;
+    double nb[8][CHUNK] __attribute__((aligned(64))); /* x y z vx vy vz vol rho */
+    for (int t = 0; t < cn; t += SPH_PAIRS_BLOCK) load_block(pack, 8, fj + c0 + t, nb, t);
+#pragma omp simd reduction(+ : s00, s01, s02, s11, s12, s22, m00, m01, m02, m11, m12, m22, \
+                               gr0, gr1, gr2) reduction(min : near2)
+    for (int64_t t = 0; t < cn; t++) { /* 64-bit: no 32-bit lanes in the loop */
+      const int64_t n = c0 + t;
+      double dx = xi - nb[0][t], dy = yi - nb[1][t], dz = zi - nb[2][t];
+      double r2 = dx * dx + dy * dy + dz * dz;
+      near2 = n < nff64 && r2 < near2 ? r2 : near2;
+      double F = n < nff64 ? sph_kernel_f_r2(k, kernel, r2) : 0.0;
+      fF[n] = F;
+      const uint64_t in = lane_mask(F != 0.0);
+      double gx = keep(dx * F, in), gy = keep(dy * F, in), gz = keep(dz * F, in);
+      double Vj = keep(nb[6][t], in);
+      double ux = keep(Vj * (nb[3][t] - vxi), in), uy = keep(Vj * (nb[4][t] - vyi), in),
+             uz = keep(Vj * (nb[5][t] - vzi), in);
+      s00 += ux * gx, s11 += uy * gy, s22 += uz * gz;
+      s01 += ux * gy + uy * gx, s02 += ux * gz + uz * gx, s12 += uy * gz + uz * gy;
+      if (marrone) {
+        double dr = keep(Vj * (nb[7][t] - ri), in);
+        double wx = keep(Vj * dx, in), wy = keep(Vj * dy, in), wz = keep(Vj * dz, in);
+        gr0 += dr * gx, gr1 += dr * gy, gr2 += dr * gz;
+        m00 -= wx * gx, m01 -= wx * gy, m02 -= wx * gz;
+        m11 -= wy * gy, m12 -= wy * gz, m22 -= wz * gz;
+      }
+    }
+  }
+  const double *bx = b->x, *by = b->y, *bz = b->z, *bvx = b->vx, *bvy = b->vy, *bvz = b->vz;
+  const double *bvol = b->vol, *brho = b->rho;
+  const double *bfr = P->b_friction;
+  const double shear_on = wall_shear ? 1.0 : 0.0; /* a double: it enters the masks */
+  const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
+  double *bF = P->fb_f + i * (size_t)P->slots_fb;
+  const int nfb = P->fb_n[i], efb = sph_pairs_padded(nfb);
+  const int64_t nfb64 = nfb;
+  for (int c0 = 0; c0 < efb; c0 += CHUNK) {
+    const int cn = efb - c0 < CHUNK ? efb - c0 : CHUNK;
+    uint64_t jj[CHUNK];
+    for (int t = 0; t < cn; t++) jj[t] = bj[c0 + t];
+#pragma omp simd reduction(+ : s00, s01, s02, s11, s12, s22, m00, m01, m02, m11, m12, m22, \
+                               gr0, gr1, gr2)
+    for (int64_t t = 0; t < cn; t++) { /* 64-bit: no 32-bit lanes in the loop */
+      const int64_t n = c0 + t;
+      const size_t j = jj[t];
+      double dx = xi - bx[j], dy = yi - by[j], dz = zi - bz[j];
+      double r2 = dx * dx + dy * dy + dz * dz;
+      double F = n < nfb64 ? sph_kernel_f_r2(k, kernel, r2) : 0.0;
+      bF[n] = F;
+      const uint64_t in = lane_mask(F != 0.0);
+      const uint64_t shear = in & lane_mask(shear_on * bfr[j] != 0.0);
+      double gx = keep(dx * F, in), gy = keep(dy * F, in), gz = keep(dz * F, in);
+      double Vj = keep(bvol[j], in);
+      double ux = keep(Vj * (bvx[j] - vxi), shear), uy = keep(Vj * (bvy[j] - vyi), shear),
+             uz = keep(Vj * (bvz[j] - vzi), shear);
+      s00 += ux * gx, s11 += uy * gy, s22 += uz * gz;
+      s01 += ux * gy + uy * gx, s02 += ux * gz + uz * gx, s12 += uy * gz + uz * gy;
+      if (marrone) {
+        double dr = keep(Vj * (brho[j] - ri), in);
+        double wx = keep(Vj * dx, in), wy = keep(Vj * dy, in), wz = keep(Vj * dz, in);
+        gr0 += dr * gx, gr1 += dr * gy, gr2 += dr * gz;
+        m00 -= wx * gx, m01 -= wx * gy, m02 -= wx * gz;
+        m11 -= wy * gy, m12 -= wy * gz, m22 -= wz * gz;
+      }
+    }
+  }
+  S[0][0] = s00, S[0][1] = S[1][0] = s01, S[0][2] = S[2][0] = s02;
+  S[1][1] = s11, S[1][2] = S[2][1] = s12, S[2][2] = s22;
+  M[0][0] = m00, M[0][1] = M[1][0] = m01, M[0][2] = M[2][0] = m02;
+  M[1][1] = m11, M[1][2] = M[2][1] = m12, M[2][2] = m22;
+  gr[0] = gr0, gr[1] = gr1, gr[2] = gr2;
+  *near2_out = near2;
+}
+
+/* gradient_sums with the kernel and delta-SPH form of the run as constants. */
+static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M[3][3],
+                                 double gr[3], double *near2) {
+  const int wendland = s->k.type == LSPH_KERNEL_WENDLAND;
+  const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
+  if (wendland && marrone)
+    gradient_sums(s, i, LSPH_KERNEL_WENDLAND, 1, S, M, gr, near2);
+  else if (wendland)
+    gradient_sums(s, i, LSPH_KERNEL_WENDLAND, 0, S, M, gr, near2);
+  else if (marrone)
+    gradient_sums(s, i, LSPH_KERNEL_CUBIC, 1, S, M, gr, near2);
+  else
+    gradient_sums(s, i, LSPH_KERNEL_CUBIC, 0, S, M, gr, near2);
+}
+
+void sph_fluid_gradients(lsph_sim *s) {
+  sph_fluid_state *f = &s->f;
   const int dim = s->dim;
   const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
-  const int wall_shear = !s->c.free_slip;
   const double ratio = s->c.mu0_ratio, floor_ = s->c.shear_floor;
   const int model = s->c.rheology;
+  double *pack = s->pairs.pack_f;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < f->n; i++) {
+    double *r = pack + 8 * i;
+    r[0] = f->x[i], r[1] = f->y[i], r[2] = f->z[i];
+    r[3] = f->vx[i], r[4] = f->vy[i], r[5] = f->vz[i];
+    r[6] = f->vol[i], r[7] = f->rho[i];
+  }
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t i = 0; i < f->n; i++) {
     if (f->frozen[i]) continue; /* held at rest: its values stand (rest.c) */
-    const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
-    const double vi[3] = {f->vx[i], f->vy[i], f->vz[i]};
     const double ri = f->rho[i];
-    double G[3][3] = {{0}}, M[3][3] = {{0}}, gr[3] = {0, 0, 0};
-    double near2 = INFINITY;
-    const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
-    double *fF = P->ff_f + i * (size_t)P->slots_ff;
-    for (int n = 0, nn = P->ff_n[i]; n < nn; n++) {
-      size_t j = fj[n];
-      double dx[3] = {xi - f->x[j], yi - f->y[j], zi - f->z[j]};
-      double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-      if (r2 < near2) near2 = r2;
-      double F = r2 < sup2 ? sph_kernel_f(k, sqrt(r2)) : 0.0;
-      fF[n] = F;
-      if (F == 0.0) continue;
-      double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
-      double Vj = f->vol[j];
-      double dv[3] = {f->vx[j] - vi[0], f->vy[j] - vi[1], f->vz[j] - vi[2]};
-      for (int a = 0; a < 3; a++)
-        for (int bb = 0; bb < 3; bb++) G[a][bb] += Vj * dv[a] * gw[bb];
-      if (marrone) {
-        double dr = Vj * (f->rho[j] - ri);
-        for (int a = 0; a < 3; a++) {
-          gr[a] += dr * gw[a];
-          for (int bb = 0; bb < 3; bb++) M[a][bb] -= Vj * dx[a] * gw[bb];
-        }
-      }
-    }
-    const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
-    double *bF = P->fb_f + i * (size_t)P->slots_fb;
-    for (int n = 0, nn = P->fb_n[i]; n < nn; n++) {
-      size_t j = bj[n];
-      double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
-      double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-      double F = r2 < sup2 ? sph_kernel_f(k, sqrt(r2)) : 0.0;
-      bF[n] = F;
-      if (F == 0.0) continue;
-      double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
-      double Vj = b->vol[j];
-      if (wall_shear && b->friction[j]) {
-        double dv[3] = {b->vx[j] - vi[0], b->vy[j] - vi[1], b->vz[j] - vi[2]};
-        for (int a = 0; a < 3; a++)
-          for (int bb = 0; bb < 3; bb++) G[a][bb] += Vj * dv[a] * gw[bb];
-      }
-      if (marrone) {
-        double dr = Vj * (b->rho[j] - ri);
-        for (int a = 0; a < 3; a++) {
-          gr[a] += dr * gw[a];
-          for (int bb = 0; bb < 3; bb++) M[a][bb] -= Vj * dx[a] * gw[bb];
-        }
-      }
-    }
-    /* strain rate D = (G + G^T)/2, deviatoric in the space dimension */
+    double S[3][3], M[3][3], gr[3], near2;
+    gradient_sums_of_run(s, i, S, M, gr, &near2);
+    /* strain rate D = (G + G^T)/2 = S/2 off the diagonal, deviatoric in the
+     * space dimension */
     double D[T_N];
-    D[T_XX] = G[0][0];
-    D[T_YY] = dim == 2 ? 0.0 : G[1][1];
-    D[T_ZZ] = G[2][2];
-    D[T_XY] = dim == 2 ? 0.0 : 0.5 * (G[0][1] + G[1][0]);
-    D[T_XZ] = 0.5 * (G[0][2] + G[2][0]);
-    D[T_YZ] = dim == 2 ? 0.0 : 0.5 * (G[1][2] + G[2][1]);
+    D[T_XX] = S[0][0];
+    D[T_YY] = dim == 2 ? 0.0 : S[1][1];
+    D[T_ZZ] = S[2][2];
+    D[T_XY] = dim == 2 ? 0.0 : 0.5 * S[0][1];
+    D[T_XZ] = 0.5 * S[0][2];
+    D[T_YZ] = dim == 2 ? 0.0 : 0.5 * S[1][2];
     double tr = (D[T_XX] + D[T_YY] + D[T_ZZ]) / dim;
     D[T_XX] -= tr;
     D[T_ZZ] -= tr;
@@ -175,6 +326,108 @@ static inline void tensor_dot(const double t[T_N], const double v[3], double out
   out[2] = t[T_XZ] * v[0] + t[T_YZ] * v[1] + t[T_ZZ] * v[2];
 }
 
+/* The fluid neighbours' sums of the rates pass of fluid particle i: the
+ * continuity rate with the delta-SPH term (delta: its form) and the
+ * acceleration (visc: 0 none, 1 the viscous stress, 2 Morris's form), over
+ * the padded list with the kernel factors of the gradient pass (a pad has
+ * F = 0), in chunks whose neighbours' values are first transposed from
+ * pack_r into contiguous buffers. */
+SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int delta, const int visc,
+                                 double *drho_out, double acc_out[3]) {
+  const sph_fluid_state *f = &s->f;
+  const sph_pairs *P = &s->pairs;
+  const double h = s->k.h, h2 = h * h, h2v = 0.01 * h2;
+  const double alpha = s->c.alpha_pi, beta = s->c.beta_pi;
+  const double dcoef = s->c.delta_xi * h * s->c0, deps = s->c.delta_eps * h2;
+  const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
+  const double vxi = f->vx[i], vyi = f->vy[i], vzi = f->vz[i];
+  const double ri = f->rho[i], Pi = f->p_rho2[i], ci = f->sound[i], mui = f->mu[i];
+  const double t0 = f->tau_rho2[T_XX][i], t1 = f->tau_rho2[T_YY][i], t2 = f->tau_rho2[T_ZZ][i],
+               t3 = f->tau_rho2[T_XY][i], t4 = f->tau_rho2[T_XZ][i], t5 = f->tau_rho2[T_YZ][i];
+  const double gi0 = delta == LSPH_DELTA_MARRONE ? f->grho[0][i] : 0.0,
+               gi1 = delta == LSPH_DELTA_MARRONE ? f->grho[1][i] : 0.0,
+               gi2 = delta == LSPH_DELTA_MARRONE ? f->grho[2][i] : 0.0;
+  double drho = 0.0, ax = 0.0, ay = 0.0, az = 0.0;
+  const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
+  const double *fF = P->ff_f + i * (size_t)P->slots_ff;
+  const int eff = sph_pairs_padded(P->ff_n[i]);
+  const double *pack = P->pack_r;
+  for (int c0 = 0; c0 < eff; c0 += CHUNK) {
+    const int cn = eff - c0 < CHUNK ? eff - c0 : CHUNK;
+    double na[8][CHUNK] __attribute__((aligned(64))); /* x y z vx vy vz rho m */
+    double nc[8][CHUNK] __attribute__((aligned(64))); /* grho c p/rho^2 vol mu */
+    double nt[8][CHUNK] __attribute__((aligned(64))); /* tau/rho^2 */
+    for (int t = 0; t < cn; t += SPH_PAIRS_BLOCK) {
+      load_block(pack, 24, fj + c0 + t, na, t);
+      load_block(pack + 8, 24, fj + c0 + t, nc, t);
+      if (visc == 1) load_block(pack + 16, 24, fj + c0 + t, nt, t);
+    }
+    const double *Fc = fF + c0;
+#pragma omp simd reduction(+ : drho, ax, ay, az)
+    for (int64_t t = 0; t < cn; t++) { /* 64-bit: no 32-bit lanes in the loop */
+      const double F = Fc[t];
+      const uint64_t in = lane_mask(F != 0.0); /* 0: a pair of the skin or a pad */
+      const double dx = xi - na[0][t], dy = yi - na[1][t], dz = zi - na[2][t];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double gx = dx * F, gy = dy * F, gz = dz * F;
+      const double rj = na[6][t], mj = na[7][t];
+      const double ux = vxi - na[3][t], uy = vyi - na[4][t], uz = vzi - na[5][t];
+      double d = mj * (ux * gx + uy * gy + uz * gz);
+      if (delta != LSPH_DELTA_NONE) {
+        double psi = 2.0 * (rj - ri);
+        if (delta == LSPH_DELTA_MARRONE)
+          psi += (gi0 + nc[0][t]) * dx + (gi1 + nc[1][t]) * dy + (gi2 + nc[2][t]) * dz;
+        d -= dcoef * psi * r2 * F / (r2 + deps) * nc[5][t];
+      }
+      const double vr = ux * dx + uy * dy + uz * dz;
+      const double phi = h * vr / (r2 + h2v);
+      const double Pij = keep((-alpha * 0.5 * (ci + nc[3][t]) * phi + beta * phi * phi) /
+                                  (0.5 * (ri + rj)),
+                              lane_mask(vr < 0.0));
+      const double coef = mj * (Pi + nc[4][t] + Pij);
+      double tx = -coef * gx, ty = -coef * gy, tz = -coef * gz;
+      if (visc == 2) {
+        /* Morris et al. 1997: m_j (mu_i + mu_j) x.gradW / (rho_i rho_j (r^2 + 0.01 h^2)) v_ij */
+        const double cm = mj * (mui + nc[6][t]) / (ri * rj) * r2 * F / (r2 + h2v);
+        tx += cm * ux, ty += cm * uy, tz += cm * uz;
+      } else if (visc == 1) {
+        const double S0 = t0 + nt[0][t], S1 = t1 + nt[1][t], S2 = t2 + nt[2][t],
+                     S3 = t3 + nt[3][t], S4 = t4 + nt[4][t], S5 = t5 + nt[5][t];
+        tx += mj * (S0 * gx + S3 * gy + S4 * gz);
+        ty += mj * (S3 * gx + S1 * gy + S5 * gz);
+        tz += mj * (S4 * gx + S5 * gy + S2 * gz);
+      }
+      drho += keep(d, in);
+      ax += keep(tx, in), ay += keep(ty, in), az += keep(tz, in);
+    }
+  }
+  *drho_out = drho;
+  acc_out[0] = ax, acc_out[1] = ay, acc_out[2] = az;
+}
+
+/* rates_fluid_sums with the delta-SPH form and viscous form of the run as
+ * constants. */
+static void rates_fluid_sums_of_run(const lsph_sim *s, size_t i, int viscous, double *drho,
+                                    double acc[3]) {
+  const int form = s->c.delta_form;
+  const int visc = !viscous ? 0 : s->c.viscous_form == LSPH_VISCOUS_MORRIS ? 2 : 1;
+#define RATES_CASE(D, V)                          \
+  if (form == (D) && visc == (V)) {               \
+    rates_fluid_sums(s, i, (D), (V), drho, acc); \
+    return;                                       \
+  }
+  RATES_CASE(LSPH_DELTA_MARRONE, 1)
+  RATES_CASE(LSPH_DELTA_MARRONE, 2)
+  RATES_CASE(LSPH_DELTA_MARRONE, 0)
+  RATES_CASE(LSPH_DELTA_PLAIN, 1)
+  RATES_CASE(LSPH_DELTA_PLAIN, 2)
+  RATES_CASE(LSPH_DELTA_PLAIN, 0)
+  RATES_CASE(LSPH_DELTA_NONE, 1)
+  RATES_CASE(LSPH_DELTA_NONE, 2)
+  RATES_CASE(LSPH_DELTA_NONE, 0)
+#undef RATES_CASE
+}
+
 void sph_fluid_rates(lsph_sim *s) {
   sph_fluid_state *f = &s->f;
   const sph_boundary_state *b = &s->b;
@@ -182,15 +435,27 @@ void sph_fluid_rates(lsph_sim *s) {
   const double h = s->k.h, h2 = h * h;
   const double c0 = s->c0;
   const double alpha = s->c.alpha_pi, beta = s->c.beta_pi;
-  const int delta = s->c.delta_form != LSPH_DELTA_NONE;
   const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
-  const double dcoef = s->c.delta_xi * h * c0, deps = s->c.delta_eps * h2;
   const int wall_shear = !s->c.free_slip;
   const int morris = s->c.viscous_form == LSPH_VISCOUS_MORRIS;
   const double grav = s->gravity;
   int viscous = 0;
   for (size_t q = 0; q < s->nmat; q++)
     if (s->mat[q].mu_b > 0) viscous = 1;
+  double *pack = s->pairs.pack_r;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < f->n; i++) {
+    double *r = pack + 24 * i;
+    r[0] = f->x[i], r[1] = f->y[i], r[2] = f->z[i];
+    r[3] = f->vx[i], r[4] = f->vy[i], r[5] = f->vz[i];
+    r[6] = f->rho[i], r[7] = f->m[i];
+    r[8] = marrone ? f->grho[0][i] : 0.0, r[9] = marrone ? f->grho[1][i] : 0.0;
+    r[10] = marrone ? f->grho[2][i] : 0.0;
+    r[11] = f->sound[i], r[12] = f->p_rho2[i], r[13] = f->vol[i], r[14] = f->mu[i];
+    r[15] = 0.0;
+    for (int t = 0; t < T_N; t++) r[16 + t] = f->tau_rho2[t][i];
+    r[22] = r[23] = 0.0;
+  }
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t i = 0; i < f->n; i++) {
     if (f->frozen[i]) { /* held at rest (rest.c) */
@@ -205,51 +470,9 @@ void sph_fluid_rates(lsph_sim *s) {
     const double mui = f->mu[i];
     double ti[T_N];
     for (int t = 0; t < T_N; t++) ti[t] = f->tau_rho2[t][i];
-    const double gi[3] = {marrone ? f->grho[0][i] : 0, marrone ? f->grho[1][i] : 0,
-                          marrone ? f->grho[2][i] : 0};
-    double acc[3] = {0, 0, 0}, drho = 0.0;
+    double acc[3], drho;
     double best_r2 = s->k.support2, gap = INFINITY; /* within the support only */
-    const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
-    const double *fF = P->ff_f + i * (size_t)P->slots_ff;
-    for (int n = 0, nn = P->ff_n[i]; n < nn; n++) {
-      size_t j = fj[n];
-      double dx[3] = {xi - f->x[j], yi - f->y[j], zi - f->z[j]};
-      double F = fF[n];
-      if (F == 0.0) continue; /* a pair of the lists' skin */
-      double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-      double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
-      double rj = f->rho[j], mj = f->m[j];
-      double vij[3] = {vi[0] - f->vx[j], vi[1] - f->vy[j], vi[2] - f->vz[j]};
-      drho += mj * (vij[0] * gw[0] + vij[1] * gw[1] + vij[2] * gw[2]);
-      if (delta) {
-        double psi = 2.0 * (rj - ri);
-        if (marrone)
-          psi += (gi[0] + f->grho[0][j]) * dx[0] + (gi[1] + f->grho[1][j]) * dx[1] +
-                 (gi[2] + f->grho[2][j]) * dx[2];
-        drho -= dcoef * psi * r2 * F / (r2 + deps) * f->vol[j];
-      }
-      double vr = vij[0] * dx[0] + vij[1] * dx[1] + vij[2] * dx[2];
-      double Pij = sph_artificial_viscosity(alpha, beta, h, h2, vr, r2,
-                                            0.5 * (ci + f->sound[j]), 0.5 * (ri + rj));
-      double coef = mj * (Pi + f->p_rho2[j] + Pij);
-      acc[0] -= coef * gw[0];
-      acc[1] -= coef * gw[1];
-      acc[2] -= coef * gw[2];
-      if (viscous && morris) {
-        /* Morris et al. 1997: m_j (mu_i + mu_j) x.gradW / (rho_i rho_j (r^2 + 0.01 h^2)) v_ij */
-        double cm = mj * (mui + f->mu[j]) / (ri * rj) * r2 * F / (r2 + 0.01 * h2);
-        acc[0] += cm * vij[0];
-        acc[1] += cm * vij[1];
-        acc[2] += cm * vij[2];
-      } else if (viscous) {
-        double S[T_N], o[3];
-        for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + f->tau_rho2[tt][j];
-        tensor_dot(S, gw, o);
-        acc[0] += mj * o[0];
-        acc[1] += mj * o[1];
-        acc[2] += mj * o[2];
-      }
-    }
+    rates_fluid_sums_of_run(s, i, viscous, &drho, acc);
     const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
     const double *bF = P->fb_f + i * (size_t)P->slots_fb;
     for (int n = 0, nn = P->fb_n[i]; n < nn; n++) {

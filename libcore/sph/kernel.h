@@ -64,4 +64,23 @@ static inline double sph_kernel_f(const sph_kernel *k, double r) {
   return -0.5 * s * b * b / q;
 }
 
+/* F at the squared distance r2 for the kernel type given (a constant where
+ * the call is inlined), without branches so that a loop over pairs can be
+ * vectorised: both pieces are computed and one selected; 0 beyond the
+ * support and for a NaN r2. */
+static inline double sph_kernel_f_r2(const sph_kernel *k, int type, double r2) {
+  double q = sqrt(r2) * k->inv_h;
+  double s = k->alpha * k->inv_h * k->inv_h;
+  double F;
+  if (type == LSPH_KERNEL_WENDLAND) {
+    double a = 1.0 - 0.5 * q;
+    F = -5.0 * s * a * a * a;
+  } else {
+    double b = 2.0 - q;
+    double inner = s * (-2.0 + 1.5 * q), outer = -0.5 * s * b * b / q;
+    F = q < 1.0 ? inner : outer;
+  }
+  return r2 < k->support2 && q < 2.0 ? F : 0.0;
+}
+
 #endif

@@ -33,6 +33,12 @@ static int size_arrays(sph_pairs *p, size_t nf, size_t nq, int force) {
       grow((void **)&p->y_ref, cf, sizeof *p->y_ref) ||
       grow((void **)&p->z_ref, cf, sizeof *p->z_ref))
     return -1;
+  free(p->pack_f);
+  p->pack_f = aligned_alloc(64, cf * 8 * sizeof *p->pack_f);
+  if (!p->pack_f) return -1;
+  free(p->pack_r);
+  p->pack_r = aligned_alloc(64, cf * 24 * sizeof *p->pack_r);
+  if (!p->pack_r) return -1;
   p->cap_nf = cf;
   p->cap_nq = cq;
   return 0;
@@ -51,6 +57,15 @@ static inline void sort_indices(uint32_t *a, int n) {
     a[j + 1] = v;
   }
 }
+
+/* Pad a sorted list of n entries to sph_pairs_padded(n) with copies of its
+ * last entry (of none for n = 0). */
+static inline void pad_list(uint32_t *a, int n) {
+  for (int k = n, end = sph_pairs_padded(n); k < end; k++) a[k] = a[n - 1];
+}
+
+/* Slots rounded up to whole padding blocks. */
+static int whole_blocks(int slots) { return sph_pairs_padded(slots); }
 
 /* One scan for the pairs within support + skin; returns the largest
  * neighbour counts seen (which may exceed the slots, in which case the lists
@@ -88,8 +103,14 @@ static void scan(lsph_sim *s, double reach2, int *mff, int *mfb, int *mbf) {
     }
     p->ff_n[i] = nff;
     p->fb_n[i] = nfb;
-    if (nff <= sff) sort_indices(fj, nff);
-    if (nfb <= sfb) sort_indices(bj, nfb);
+    if (nff <= sff) {
+      sort_indices(fj, nff);
+      pad_list(fj, nff);
+    }
+    if (nfb <= sfb) {
+      sort_indices(bj, nfb);
+      pad_list(bj, nfb);
+    }
     if (nff > a) a = nff;
     if (nfb > c_) c_ = nfb;
   }
@@ -134,8 +155,8 @@ static int build(lsph_sim *s, lsph_error *e) {
      * little more); more are made when a build finds more */
     double R = reach / s->dp;
     double lattice = s->dim == 2 ? M_PI * R * R : 4.0 / 3.0 * M_PI * R * R * R;
-    p->slots_ff = (int)(1.3 * lattice) + 8;
-    p->slots_fb = (int)(0.6 * lattice) + 8;
+    p->slots_ff = whole_blocks((int)(1.3 * lattice) + 8);
+    p->slots_fb = whole_blocks((int)(0.6 * lattice) + 8);
     p->slots_bf = (int)(0.6 * lattice) + 8;
   }
   int force = 0;
@@ -148,11 +169,15 @@ static int build(lsph_sim *s, lsph_error *e) {
     scan(s, reach * reach, &mff, &mfb, &mbf);
     if (mff <= p->slots_ff && mfb <= p->slots_fb && mbf <= p->slots_bf) break;
     /* more neighbours than slots somewhere: widen and scan again */
-    if (mff > p->slots_ff) p->slots_ff = mff + mff / 4 + 4;
-    if (mfb > p->slots_fb) p->slots_fb = mfb + mfb / 4 + 4;
+    if (mff > p->slots_ff) p->slots_ff = whole_blocks(mff + mff / 4 + 4);
+    if (mfb > p->slots_fb) p->slots_fb = whole_blocks(mfb + mfb / 4 + 4);
     if (mbf > p->slots_bf) p->slots_bf = mbf + mbf / 4 + 4;
     force = 1;
   }
+  const sph_boundary_state *b = &s->b;
+  if (grow((void **)&p->b_friction, b->n, sizeof *p->b_friction))
+    return lsph_fail(e, LSPH_ENOMEM, "neighbour lists: out of memory");
+  for (size_t j = 0; j < b->n; j++) p->b_friction[j] = b->friction[j] ? 1.0 : 0.0;
   const sph_fluid_state *f = &s->f;
   memcpy(p->x_ref, f->x, nf * sizeof *f->x);
   memcpy(p->y_ref, f->y, nf * sizeof *f->y);
@@ -227,6 +252,9 @@ void sph_pairs_free(sph_pairs *p) {
   free(p->bf_w);
   free(p->bf_f);
   free(p->bf_n);
+  free(p->pack_f);
+  free(p->pack_r);
+  free(p->b_friction);
   free(p->x_ref);
   free(p->y_ref);
   free(p->z_ref);

@@ -16,7 +16,10 @@
  * uninterrupted one bit for bit).
  *
  * Storage is a fixed number of slots per particle (grown, and the build
- * redone, when a particle has more neighbours than slots). */
+ * redone, when a particle has more neighbours than slots). The lists of a
+ * fluid particle (ff, fb) are padded to a multiple of SPH_PAIRS_BLOCK
+ * entries with copies of their last entry, which the passes give F = 0, so
+ * that a SIMD loop over a list runs in whole blocks (forces.c). */
 #ifndef LSPH_SPH_PAIRS_H
 #define LSPH_SPH_PAIRS_H
 
@@ -41,6 +44,17 @@ typedef struct sph_pairs {
   uint32_t *bf_i;
   double *bf_w, *bf_f;          /* W and (dW/dr)/r */
   int *bf_n;
+  /* per fluid particle, 8 doubles on a 64-byte line: x y z vx vy vz vol
+   * rho of the evaluation, the neighbour's values of the gradient pass
+   * packed so that a block of 8 neighbours is loaded as 8 rows (forces.c) */
+  double *pack_f;
+  /* per fluid particle, 24 doubles on three 64-byte lines, the neighbour's
+   * values of the rates pass: x y z vx vy vz rho m | grho (3) c p/rho^2
+   * m/rho mu 0 | tau/rho^2 (6) 0 0 (forces.c) */
+  double *pack_r;
+  /* per boundary particle: 1 on a friction wall, else 0 (the friction flag
+   * as a double, which a SIMD pair loop can gather; set at each build) */
+  double *b_friction;
   /* fluid positions at the last build; valid: the lists may be used */
   double *x_ref, *y_ref, *z_ref;
   int valid;
@@ -48,6 +62,13 @@ typedef struct sph_pairs {
 } sph_pairs;
 
 struct lsph_sim;
+/* The padding block of the fluid's lists: 8 pairs, one AVX-512 vector of
+ * doubles. */
+#define SPH_PAIRS_BLOCK 8
+/* The entries a list of n neighbours takes with its padding. */
+static inline int sph_pairs_padded(int n) {
+  return (n + SPH_PAIRS_BLOCK - 1) / SPH_PAIRS_BLOCK * SPH_PAIRS_BLOCK;
+}
 /* The skin of the lists: a fraction of the smoothing length h. */
 #define SPH_PAIRS_SKIN 0.2
 /* Rebuild the lists when needed and compute the kernel values of every

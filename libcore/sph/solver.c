@@ -245,12 +245,12 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   sum->active_boundary = st.active_boundary;
   double end = r.c.until_rest ? r.c.max_time : r.c.end_time;
   if (rq->dry_run) {
-    /* memory: the solver's arrays (about 40 doubles a fluid particle, 27 a
-     * boundary particle), the neighbour grid, the neighbour lists (slots of
-     * 12 bytes for fluid pairs, 20 for boundary-fluid pairs) and the file
-     * image */
+    /* memory: the solver's arrays (about 40 doubles a fluid particle, and
+     * the 32 packed for the pair loops; 27 and a friction flag a boundary
+     * particle), the neighbour grid, the neighbour lists (slots of 12 bytes
+     * for fluid pairs, 20 for boundary-fluid pairs) and the file image */
     const sph_pairs *pl = &s->pairs;
-    sum->memory_bytes = (double)sum->fluid * (40 * 8 + 24) + (double)sum->boundary * (27 * 8 + 12) +
+    sum->memory_bytes = (double)sum->fluid * (72 * 8 + 24) + (double)sum->boundary * (28 * 8 + 12) +
                         (double)s->cells.ncell * 33 +
                         (double)sum->fluid * 12.0 * (pl->slots_ff + pl->slots_fb) +
                         (double)s->cells.nbactive * 20.0 * pl->slots_bf +
