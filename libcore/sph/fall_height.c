@@ -81,20 +81,20 @@ double sph_fall_height(int dim, const lsph_boundary *b, const lsph_fluid *f,
   if (!b || !b->n || !isfinite(ztop)) return 0.0;
   plan_point *pts = malloc(nf * sizeof *pts), *hull = malloc((nf + 1) * sizeof *hull);
   size_t m = 0;
-  if (pts && hull) {
+  if (dim == 3 && pts && hull) {
     for (size_t i = 0; i < nf; i++) {
       pts[i].x = f->x[i];
-      pts[i].y = dim == 2 ? 0.0 : f->y[i];
+      pts[i].y = f->y[i];
     }
     m = convex_hull(pts, nf, hull);
   }
-  /* out of memory: every terrain particle counts, as without the cone */
+  /* in 2D, or out of memory: every terrain particle counts */
   double slope = volume > 0 ? lsph_reach_ratio(volume) / LSPH_REACH_DEFAULT_MARGIN : 0.0;
   double zlow = INFINITY;
   for (size_t j = 0; j < b->n; j++) {
     if (b->layer[j] != 0 || !(b->z[j] < zlow)) continue;
-    if (dim == 3 && b->kind[j] == LSPH_BND_TERRAIN && m > 0) {
-      plan_point q = {b->x[j], dim == 2 ? 0.0 : b->y[j]};
+    if (b->kind[j] == LSPH_BND_TERRAIN && m > 0) { /* m = 0 in 2D */
+      plan_point q = {b->x[j], b->y[j]};
       /* the distance to the mass's bounding box first: never more */
       double bx = fmax(fmax(lo[0] - q.x, q.x - hi[0]), 0.0);
       double by = fmax(fmax(lo[1] - q.y, q.y - hi[1]), 0.0);
