@@ -24,9 +24,9 @@
 # chart from the run files already in OUTDIR.
 #
 # OUTDIR defaults to out/economies-steep, TIROL (the folder with avaKot.asc
-# and relKot.shp) to $LSPH_TIROL or /work/shared/data/tirol. LSPH_BUILD is the
-# build folder (build). The scene's settings can be overridden for a quick
-# look: STEEP_SPACING (7.5 m), STEEP_THICKNESS (15 m), STEEP_CAP (150 s).
+# and relKot.shp) to $LSPH_TIROL or ../shared/data/tirol (beside the source
+# tree). LSPH_BUILD is the build folder (build). The scene's settings can be
+# overridden for a quick look: STEEP_SPACING (7.5 m), STEEP_THICKNESS (15 m), STEEP_CAP (150 s).
 #
 # The 5 m DEM is first smoothed: averaged onto cells of 4 dp (gdalwarp -r
 # average), then resampled onto cells of 2 dp (cubic spline). On the 5 m
@@ -37,7 +37,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/economies-steep}
-tirol=${2:-${LSPH_TIROL:-/work/shared/data/tirol}}
+tirol=${2:-${LSPH_TIROL:-../shared/data/tirol}}
 say() { printf 'economies-steep: %s\n' "$*" >&2; }
 
 dem=$tirol/avaKot.asc
