@@ -26,7 +26,8 @@
 # OUTDIR defaults to out/economies-steep, TIROL (the folder with avaKot.asc
 # and relKot.shp) to $LSPH_TIROL or ../shared/data/tirol (beside the source
 # tree). LSPH_BUILD is the build folder (build). The scene's settings can be
-# overridden for a quick look: STEEP_SPACING (7.5 m), STEEP_THICKNESS (15 m), STEEP_CAP (150 s).
+# overridden for a quick look: STEEP_SPACING (7.5 m), STEEP_THICKNESS
+# (15 m), STEEP_CAP (150 s).
 #
 # The 5 m DEM is first smoothed: averaged onto cells of 4 dp (gdalwarp -r
 # average), then resampled onto cells of 2 dp (cubic spline). On the 5 m
