@@ -20,8 +20,6 @@
  * What is left out is the creep below V of a still neighbourhood: at most
  * V times the time held. The counters and marks are not part of a
  * checkpoint; a resumed run starts with every particle free. */
-#include <math.h>
-
 #include "state.h"
 
 void sph_rest_update(lsph_sim *s) {

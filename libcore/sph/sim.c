@@ -462,8 +462,6 @@ int lsph_sim_stats_get(lsph_sim *s, lsph_sim_stats *st, lsph_error *e) {
   st->paired_share = f->n ? (double)paired / (double)f->n : 0.0;
   st->closest_pair_m = f->n ? sqrt(f->near2[closest]) : INFINITY;
   st->closest_particle = f->n ? (long)f->id[closest] : -1;
-  st->frozen = s->frozen;
-  st->frozen_share = s->evals_total > 0 ? s->evals_skipped / s->evals_total : 0.0;
   return LSPH_OK;
 }
 

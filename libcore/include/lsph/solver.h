@@ -110,8 +110,6 @@ typedef struct lsph_sim_stats {
    * and the particle (its row) with the closest neighbour, at that distance */
   double paired_share, closest_pair_m;
   long closest_particle;
-  size_t frozen;           /* fluid particles held at rest (freeze_speed) */
-  double frozen_share;     /* particle-evaluations skipped so far, share */
 } lsph_sim_stats;
 
 /* Statistics of the current state (evaluates it if needed). */
