@@ -9,29 +9,32 @@
 # and a table of margins (part 6). Results: CSV files, PNG charts and
 # report.md (every table) in the output folder.
 #
-#   scripts/stability.sh [--quick] [--out DIR] [-j N] [--no-run]
+#   scripts/stability.sh [--quick] [--out DIR] [-j N] [--run-options OPTS] [--no-run]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 usage() {
   [ "$1" = 0 ] || exec >&2
   cat <<'EOF'
-Usage: scripts/stability.sh [--quick] [--out DIR] [-j N] [--no-run]
+Usage: scripts/stability.sh [--quick] [--out DIR] [-j N] [--run-options OPTS] [--no-run]
   --quick     a smoke run of every part with a few coarse cases (a minute or two)
   --out DIR   where the runs, CSV tables, charts and report.md go (out/stability)
   -j N        runs at a time (2); every run uses one thread
+  --run-options OPTS  more lsph-run options for every run (e.g. '--integrator pec')
   --no-run    analyse the runs already in DIR again (tables, charts, report)
 Environment: LSPH_BUILD (build folder, default build).
 EOF
   exit "$1"
 }
 quick=0 out=out/stability jobs=2 no_run=0
+export LSPH_RUN_OPTIONS=
 while [ $# -gt 0 ]; do
   case $1 in
     --quick) quick=1 ;;
     --no-run) no_run=1 ;;
     --out) [ $# -ge 2 ] || usage 2; out=$2; shift ;;
     -j | --jobs) [ $# -ge 2 ] || usage 2; jobs=$2; shift ;;
+    --run-options) [ $# -ge 2 ] || usage 2; LSPH_RUN_OPTIONS=$2; shift ;;
     -h | --help) usage 0 ;;
     *) echo "stability: unknown option '$1'" >&2; usage 2 ;;
   esac
@@ -109,6 +112,7 @@ if [ "$no_run" = 0 ]; then
       echo "source: commit $(git rev-parse --short HEAD), $(git status --porcelain libcore tools | wc -l) changed files in libcore/ and tools/"
     fi
     echo "machine: $(getconf _NPROCESSORS_ONLN) cores; load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
+    [ -z "$LSPH_RUN_OPTIONS" ] || echo "lsph-run options added to every run: $LSPH_RUN_OPTIONS"
   } > "$out/meta.txt"
 
   # ---- the job list: "COST PROGRAM ARGS...", run longest first ------------

@@ -16,13 +16,14 @@
 set -euo pipefail
 
 usage() {
-  echo "usage: scripts/validate.sh [--quick] [--case NAME]... [--out DIR] [--build DIR] [--threads N] [--update-doc] [--report-only]" >&2
+  echo "usage: scripts/validate.sh [--quick] [--case NAME]... [--out DIR] [--build DIR] [--threads N] [--run-options OPTS] [--update-doc] [--report-only]" >&2
   echo "  --quick       one spacing of every case: the coarsest (the middle one for" >&2
   echo "                the 3D dam break, whose coarsest has 4 particles across)" >&2
   echo "  --case NAME   run only this case (repeatable; default all): $all_cases" >&2
   echo "  --out DIR     results (default out/validation)" >&2
   echo "  --build DIR   build directory with tools/ (default \$LSPH_BUILD or build)" >&2
   echo "  --threads N   OpenMP threads per run (default 2)" >&2
+  echo "  --run-options OPTS  more lsph-run options for every run (e.g. '--integrator pec')" >&2
   echo "  --update-doc  write the generated table into docs/validation.md and the" >&2
   echo "                charts to docs/img/validation-*.png" >&2
   echo "  --report-only no runs: tables and charts again from DIR/results.csv" >&2
@@ -37,6 +38,7 @@ quick=0
 threads=2
 update_doc=0
 report_only=0
+run_options=
 while [[ $# -gt 0 ]]; do
   case $1 in
     --quick) quick=1 ;;
@@ -46,6 +48,7 @@ while [[ $# -gt 0 ]]; do
     --out) out=${2:?}; shift ;;
     --build) build=${2:?}; shift ;;
     --threads) threads=${2:?}; shift ;;
+    --run-options) run_options=${2?}; shift ;;
     --update-doc) update_doc=1 ;;
     --report-only) report_only=1 ;;
     -h|--help) usage; exit 0 ;;
@@ -83,7 +86,7 @@ run() {
   local t0 t1
   t0=$(date +%s.%N)
   # shellcheck disable=SC2086
-  "$tools/lsph-run" "$name.in.h5" -q -j "$threads" --checkpoint-every 0 $rargs -o "$name.h5"
+  "$tools/lsph-run" "$name.in.h5" -q -j "$threads" --checkpoint-every 0 $rargs $run_options -o "$name.h5"
   t1=$(date +%s.%N)
   # shellcheck disable=SC2086
   "$py" "$src/scripts/validation/measure.py" "$case" "$name.h5" --dim "$dim" --dp "$dp" \

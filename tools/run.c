@@ -65,6 +65,10 @@ static void help(void) {
       "  --mu0-ratio R        Cross model mu0 / mu_B (1000)\n"
       "  --shear-floor G      1/s, shear-rate floor of plain Bingham (1e-9)\n"
       "  --free-slip          every boundary free slip (no wall shear)\n"
+      "  --integrator pc|pec  time integrator: the paper's predictor-corrector, two\n"
+      "                       evaluations a step (pc), or its predictor on the last\n"
+      "                       step's mid-point rates, one evaluation a step (pec);\n"
+      "                       docs/solver.md, \"Time integration\"\n"
       "  --cfl F              CFL factor of eq 28 (0.25)\n"
       "  --viscous-factor F   viscous factor of eq 28 (0.125)\n"
       "  --force-factor F     force factor of eq 28 (0.25)\n"
@@ -168,7 +172,7 @@ static int target_report(double target, const lsph_run_summary *sum,
 
 enum {
   O_TIME = 256, O_REST, O_REST_FRAC, O_REST_TIME, O_MAX_TIME, O_SNAP, O_SERIES, O_CKPT,
-  O_CKPT_EVERY, O_RESUME, O_DRY, O_KERNEL, O_HF, O_RHEO, O_MU0, O_FLOOR, O_FREE, O_CFL,
+  O_CKPT_EVERY, O_RESUME, O_DRY, O_KERNEL, O_INTEG, O_HF, O_RHEO, O_MU0, O_FLOOR, O_FREE, O_CFL,
   O_VISC, O_FORCE, O_C0, O_C0B, O_HMAX, O_ALPHA, O_BETA, O_DELTA, O_XI, O_GRAV, O_BAND, O_DTFLOOR,
   O_PAIRING, O_VFORM, O_MAX_STEPS, O_TARGET, O_FREEZE, O_HELP, O_VERSION
 };
@@ -192,6 +196,7 @@ int main(int argc, char **argv) {
       {"checkpoint", required_argument, 0, O_CKPT}, {"checkpoint-every", required_argument, 0, O_CKPT_EVERY},
       {"resume", required_argument, 0, O_RESUME}, {"dry-run", no_argument, 0, O_DRY},
       {"kernel", required_argument, 0, O_KERNEL}, {"h-factor", required_argument, 0, O_HF},
+      {"integrator", required_argument, 0, O_INTEG},
       {"rheology", required_argument, 0, O_RHEO}, {"mu0-ratio", required_argument, 0, O_MU0},
       {"shear-floor", required_argument, 0, O_FLOOR}, {"free-slip", no_argument, 0, O_FREE},
       {"cfl", required_argument, 0, O_CFL}, {"viscous-factor", required_argument, 0, O_VISC},
@@ -256,6 +261,11 @@ int main(int argc, char **argv) {
         if (!(c.shear_floor > 0)) tool_usage_error("--shear-floor: must be positive");
         break;
       case O_FREE: c.free_slip = 1; break;
+      case O_INTEG:
+        if (!strcmp(optarg, "pc")) c.integrator = LSPH_INTEGRATOR_PC;
+        else if (!strcmp(optarg, "pec")) c.integrator = LSPH_INTEGRATOR_PEC;
+        else tool_usage_error("--integrator: '%s' is not pc or pec", optarg);
+        break;
       case O_CFL: c.cfl = tool_parse_double("--cfl", optarg);
         if (!(c.cfl > 0)) tool_usage_error("--cfl: must be positive");
         break;

@@ -14,6 +14,20 @@ static double *col_of(const lsph_sim *s, int k) {
   return c[k];
 }
 
+/* The rates a pec step begins with (the last step's mid-point's) and what
+ * the guards and the series read of that evaluation: kept so that a resumed
+ * pec run repeats the uninterrupted one. */
+#define NLAG 8
+static const char *lag_cols[NLAG] = {"ax", "ay", "az", "drho", "p", "mu", "wall_gap", "near2"};
+static const char *lag_units[NLAG] = {"m/s^2", "m/s^2", "m/s^2", "kg/(m^3 s)",
+                                      "Pa",    "Pa s",  "m",     "m^2"};
+
+static double *lag_of(const lsph_sim *s, int k) {
+  const sph_fluid_state *f = &s->f;
+  double *c[NLAG] = {f->ax, f->ay, f->az, f->drho, f->p, f->mu, f->wall_gap, f->near2};
+  return c[k];
+}
+
 int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file *f,
                          lsph_error *e) {
   int rc;
@@ -30,6 +44,18 @@ int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file
   if ((rc = lsph_file_write_array(f, CK "/id", LSPH_I64, 1, d1, s->f.id, "1",
                                   "row in /fluid of each working slot", e)))
     return rc;
+  if (s->lagged) {
+    if ((rc = lsph_file_make_group(f, CK "/lagged", e))) return rc;
+    for (int k = 0; k < NLAG; k++) {
+      char p[64];
+      snprintf(p, sizeof p, CK "/lagged/%s", lag_cols[k]);
+      if ((rc = lsph_file_write_array(f, p, LSPH_F64, 1, d1, lag_of(s, k), lag_units[k],
+                                      "the last step's mid-point evaluation (pec)", e)))
+        return rc;
+    }
+    if ((rc = lsph_file_set_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
+      return rc;
+  }
   double t = s->time;
   double v[4] = {r->next_snapshot, r->next_series, r->peak_ke, r->below_since};
   if ((rc = lsph_file_set_attr_f64(f, CK, "time", 1, &t, e)) ||
@@ -100,7 +126,25 @@ int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_err
   r->last_series_step = (long)ls;
   r->snapshots = (long)ns;
   s->evaluated = 0;
+  s->lagged = 0;
   s->pairs.valid = 0;
   s->have_good = 0;
+  if (s->c.integrator == LSPH_INTEGRATOR_PEC && lsph_file_has(f, CK "/lagged")) {
+    for (int k = 0; k < NLAG; k++) {
+      char p[64];
+      snprintf(p, sizeof p, CK "/lagged/%s", lag_cols[k]);
+      if ((rc = lsph_file_read_array(f, p, LSPH_F64, 1, dims, &buf, e))) return rc;
+      if (dims[0] != s->f.n) {
+        free(buf);
+        return lsph_fail(e, LSPH_EDATA, "%s: checkpoint has %zu lagged rates, /fluid %zu",
+                         lsph_file_name(f), dims[0], s->f.n);
+      }
+      memcpy(lag_of(s, k), buf, dims[0] * sizeof(double));
+      free(buf);
+    }
+    if ((rc = lsph_file_get_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
+      return rc;
+    s->lagged = 1;
+  }
   return LSPH_OK;
 }

@@ -9,7 +9,7 @@
   X(gravity) X(density_band) X(dt_floor) X(pairing_limit) X(freeze_speed) X(end_time) \
   X(rest_fraction) X(rest_time) X(max_time) X(snapshot_every) X(series_every)
 #define CONTROLS_INT(X)                                                          \
-  X(kernel) X(rheology) X(free_slip) X(delta_form) X(viscous_form)               \
+  X(kernel) X(rheology) X(free_slip) X(delta_form) X(viscous_form) X(integrator)  \
   X(reorder_every) X(until_rest)
 
 int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *e) {
@@ -33,7 +33,7 @@ int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *
  * (the default) stands, so that older runs can be resumed. */
 static int added_later(const char *name) {
   static const char *later[] = {"dt_floor", "pairing_limit", "viscous_form", "max_steps",
-                                "freeze_speed"};
+                                "freeze_speed", "integrator"};
   for (size_t k = 0; k < sizeof later / sizeof *later; k++)
     if (!strcmp(name, later[k])) return 1;
   return 0;

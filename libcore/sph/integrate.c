@@ -5,7 +5,13 @@
  *               x' = x^n + dt/2 v';
  *   final:      rho^{n+1} = 2 rho' - rho^n,  v^{n+1} = 2 v' - v^n,
  *               x^{n+1} = 2 x' - x^n = x^n + dt (v^n + v^{n+1}) / 2.
- * The rates at n come from the evaluation the step began with. */
+ * With the pc integrator the rates at n come from an evaluation at n
+ * (sim.c, prepare): two evaluations a step. With pec the predictor takes
+ * the rates of the last step's mid-point instead, a* of step n-1 for a^n
+ * (predict-evaluate-correct, as PySPH's PECIntegrator): one evaluation a
+ * step. The positions' predictor takes v^n either way, so for forces of
+ * the positions alone the two are the same step; what lags is the
+ * prediction of v and rho (docs/solver.md, "Time integration"). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,7 +42,8 @@ int sph_integrate(lsph_sim *s, double dt, lsph_error *e) {
   s->good_time = s->time;
   int rc = sph_guard_finite(s, "predictor", e);
   if (rc) return rc;
-  rc = sph_evaluate(s, 0, e);
+  const int pec = s->c.integrator == LSPH_INTEGRATOR_PEC;
+  rc = sph_evaluate(s, pec, e);
   if (rc) return rc;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; i++) {
@@ -57,6 +64,7 @@ int sph_integrate(lsph_sim *s, double dt, lsph_error *e) {
   s->time += dt;
   s->steps++;
   s->evaluated = 0;
+  s->lagged = pec;
   return LSPH_OK;
 }
 
@@ -78,6 +86,9 @@ void sph_reorder(lsph_sim *s) {
   PERMUTE_D(x0); PERMUTE_D(y0); PERMUTE_D(z0);
   PERMUTE_D(vx0); PERMUTE_D(vy0); PERMUTE_D(vz0); PERMUTE_D(rho_0);
   PERMUTE_D(still);
+  /* the rates and what the guards read, which a lagged step keeps */
+  PERMUTE_D(ax); PERMUTE_D(ay); PERMUTE_D(az); PERMUTE_D(drho);
+  PERMUTE_D(p); PERMUTE_D(mu); PERMUTE_D(wall_gap); PERMUTE_D(near2);
 #undef PERMUTE_D
   int64_t *ti = (int64_t *)tmp;
   for (size_t k = 0; k < n; k++) ti[k] = f->id[ord[k]];

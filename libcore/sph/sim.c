@@ -23,6 +23,7 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   c->alpha_pi = 0.1;
   c->beta_pi = 0.01;
   c->delta_form = LSPH_DELTA_MARRONE;
+  c->integrator = LSPH_INTEGRATOR_PC;
   c->delta_xi = 0.1;
   c->delta_eps = 0.01;
   c->gravity = 9.81;
@@ -186,6 +187,8 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     if (fin->material[i] < 0 || (size_t)fin->material[i] >= mat->n)
       return lsph_fail(e, LSPH_EDATA, "fluid: particle %zu has material %d, not a row of the "
                        "%zu materials", i, fin->material[i], mat->n);
+  if (c->integrator != LSPH_INTEGRATOR_PC && c->integrator != LSPH_INTEGRATOR_PEC)
+    return lsph_fail(e, LSPH_EUSAGE, "controls: integrator %d is not pc or pec", c->integrator);
   if (!(c->cfl > 0) || !(c->viscous_factor > 0) || !(c->force_factor > 0))
     return lsph_fail(e, LSPH_EUSAGE, "controls: time-step factors must be positive");
   lsph_sim *s = calloc(1, sizeof *s);
@@ -331,7 +334,9 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
   return LSPH_OK;
 }
 
-/* Make sure the current state is evaluated and passes the guards. */
+/* Make sure the current state has its rates (evaluated, or those of the
+ * last step's mid-point with the pec integrator) and passes the guards, and
+ * take the next time step from them. */
 static int prepare(lsph_sim *s, lsph_error *e) {
   if (s->evaluated) return LSPH_OK;
   int rc = sph_guard_finite(s, NULL, e);
@@ -341,8 +346,10 @@ static int prepare(lsph_sim *s, lsph_error *e) {
     if (rc) return rc;
     sph_reorder(s);
   }
-  rc = sph_evaluate(s, 1, e);
-  if (rc) return rc;
+  if (!s->lagged) {
+    rc = sph_evaluate(s, 1, e);
+    if (rc) return rc;
+  }
   rc = sph_guard_state(s, e);
   if (rc) return rc;
   s->dt = sph_time_step(s, &s->dt_limit);

@@ -268,7 +268,7 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
       sum->est_steps = (double)r.c.max_steps;
       end = sum->est_steps * st.dt;
     }
-    sum->est_seconds = sum->est_steps * 2 * per_eval;
+    sum->est_seconds = sum->est_steps * (r.c.integrator == LSPH_INTEGRATOR_PEC ? 1 : 2) * per_eval;
     sum->end_time = end;
     free_ctx(&r);
     return LSPH_OK;

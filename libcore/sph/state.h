@@ -70,7 +70,10 @@ struct lsph_sim {
   double time, dt;
   int dt_limit;
   long steps;
-  int evaluated;            /* rates of the current state are up to date */
+  int evaluated;            /* the state is prepared for a step: its rates,
+                               guards and time step are up to date */
+  int lagged;               /* the rates are the last step's mid-point's, which
+                               stand for the state's own (pec integrator) */
   int have_good;            /* x0.. hold a state that passed the guards */
   double good_time;
   double direction[3];      /* travel direction (docs/solver.md) */

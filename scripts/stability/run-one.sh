@@ -11,7 +11,8 @@
 # outcome: completed, blow-up (a guard stopped the run), capped (CAP_S wall
 # seconds passed; the checkpoint has the series so far) or error; cause: the
 # guard's (dt-collapse, ground, density, non-finite, domain, other) or '-'.
-# The binaries come from LSPH_BIN (default build/tools).
+# The binaries come from LSPH_BIN (default build/tools); LSPH_RUN_OPTIONS
+# (stability.sh --run-options) adds lsph-run options to every run.
 set -euo pipefail
 [ $# -ge 4 ] || { echo "usage: run-one.sh RUNS_DIR NAME CAP_S INPUT [lsph-run options...]" >&2; exit 2; }
 dir=$1 name=$2 cap=$3 input=$4
@@ -22,7 +23,8 @@ out=$dir/$name.h5
 rm -f "$out" "$out.xmf" "$out.ckpt" "$dir/$name.res"
 t0=$(date +%s.%N)
 rc=0
-timeout "$cap" "$bin/lsph-run" "$input" -o "$out" -j 1 -q --checkpoint-every 0 "$@" \
+# shellcheck disable=SC2086
+timeout "$cap" "$bin/lsph-run" "$input" -o "$out" -j 1 -q --checkpoint-every 0 "$@" ${LSPH_RUN_OPTIONS:-} \
   2> "$dir/$name.err" || rc=$?
 t1=$(date +%s.%N)
 wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')

@@ -27,6 +27,12 @@ enum lsph_delta_form { LSPH_DELTA_NONE = 0, LSPH_DELTA_PLAIN = 1, LSPH_DELTA_MAR
  * paper's eqs 23-24), or Morris et al. 1997's pairwise Laplacian with the
  * same mu_eff. */
 enum lsph_viscous_form { LSPH_VISCOUS_STRESS = 0, LSPH_VISCOUS_MORRIS = 1 };
+/* The time integrator: the paper's predictor-corrector (eqs 25-27), whose
+ * predictor takes the rates of the step's start, two evaluations a step; or
+ * the same step with the predictor taking the rates of the last step's
+ * mid-point (predict-evaluate-correct, as PySPH's PECIntegrator), one
+ * evaluation a step (docs/solver.md, "Time integration"). */
+enum lsph_integrator { LSPH_INTEGRATOR_PC = 0, LSPH_INTEGRATOR_PEC = 1 };
 enum lsph_dt_limit { LSPH_DT_CFL = 0, LSPH_DT_VISCOUS = 1, LSPH_DT_FORCE = 2 };
 
 /* Every physical and numerical control; lsph_solver_defaults gives the
@@ -45,6 +51,7 @@ typedef struct lsph_solver_controls {
   double alpha_pi, beta_pi; /* eq 10: 0.1, 0.01 */
   int delta_form;       /* enum lsph_delta_form (marrone) */
   int viscous_form;     /* enum lsph_viscous_form (stress) */
+  int integrator;       /* enum lsph_integrator (pc) */
   double delta_xi, delta_eps; /* eqs 7-8: 0.1, 0.01 */
   double gravity;       /* m/s^2 along -z (9.81) */
   double density_band;  /* blow-up when |rho/rho0 - 1| exceeds it (0.3) */
