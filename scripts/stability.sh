@@ -76,7 +76,7 @@ if [ "$quick" = 1 ]; then
   ratios="1e3 1e4" floors="1e-9 1"
   inc_dp=2 inc_t=0.5 creep_floors="1"   # part 1 creep block (40 m x 8 m on 25 degrees)
   db2_dp=0.025 db3_dp=0.0625 inc3_dp=0.1 dt_t=0.15 col2_t=2 inc3_t=0.1
-  cfls="0.25 1 2" forces="0.25 4" viscs="0.125 0.5" alls="1 4"
+  cfls="0.25 1 2" forces="0.25 4" viscs="0.125 0.5" alls="1 2"
   rest_steps=3000 tank_dp=0.1
   angles="40 80" slope_layers="1 3" fillets="0 50" cells="2.5" amps="0 1" rough_layers="1 3"
   real_amps="" real_layers=""

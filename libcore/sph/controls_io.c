@@ -41,6 +41,8 @@ static int added_later(const char *name) {
 
 int sph_controls_read(lsph_file *f, lsph_solver_controls *c, lsph_error *e) {
   int rc;
+  /* a run file from before the integrator control ran the predictor-corrector */
+  if (!lsph_file_has_attr(f, "/run", "integrator")) c->integrator = LSPH_INTEGRATOR_PC;
 #define SKIP(n) (added_later(#n) && !lsph_file_has_attr(f, "/run", #n))
 #define R(n) \
   if (!SKIP(n) && (rc = lsph_file_get_attr_f64(f, "/run", #n, 1, &c->n, e))) return rc;

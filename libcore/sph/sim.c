@@ -23,7 +23,7 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   c->alpha_pi = 0.1;
   c->beta_pi = 0.01;
   c->delta_form = LSPH_DELTA_MARRONE;
-  c->integrator = LSPH_INTEGRATOR_PC;
+  c->integrator = LSPH_INTEGRATOR_PEC;
   c->delta_xi = 0.1;
   c->delta_eps = 0.01;
   c->gravity = 9.81;

@@ -53,6 +53,25 @@ done
 h5dump -d /run/series/kinetic_energy -y -w 0 "$T/full.h5" | grep -v HDF5 >"$T/a_ke"
 h5dump -d /run/series/kinetic_energy -y -w 0 "$T/resumed.h5" | grep -v HDF5 >"$T/b_ke"
 check "resumed series identical" "cmp -s '$T/a_ke' '$T/b_ke'"
+# the same with the two-evaluation integrator (the default, pec, keeps the
+# rates of the last step's mid-point in the checkpoint)
+OMP_NUM_THREADS=1 "$RUN" "$T/db.h5" --time 0.12 -j 1 -q --integrator pc -o "$T/pfull.h5" || fail=1
+OMP_NUM_THREADS=1 "$RUN" "$T/db.h5" --time 0.05 -j 1 -q --integrator pc -o "$T/phalf.h5" || fail=1
+OMP_NUM_THREADS=1 "$RUN" --resume "$T/phalf.h5" --time 0.12 -j 1 -q -o "$T/presumed.h5"; rc=$?
+for d in position velocity density; do
+  h5dump -d /run/final/$d -y -w 0 "$T/pfull.h5" | grep -v HDF5 >"$T/pa_$d"
+  h5dump -d /run/final/$d -y -w 0 "$T/presumed.h5" | grep -v HDF5 >"$T/pb_$d"
+  check "pc: resumed /run/final/$d identical" "[ $rc -eq 0 ] && cmp -s '$T/pa_$d' '$T/pb_$d'"
+done
+for d in kinetic_energy dt; do
+  h5dump -d /run/series/$d -y -w 0 "$T/pfull.h5" | grep -v HDF5 >"$T/pa_$d"
+  h5dump -d /run/series/$d -y -w 0 "$T/presumed.h5" | grep -v HDF5 >"$T/pb_$d"
+  check "pc: resumed series $d identical" "cmp -s '$T/pa_$d' '$T/pb_$d'"
+done
+check "the integrator is recorded (pec 1, pc 0), and the two differ" \
+  "h5dump -a /run/integrator '$T/full.h5' | grep -q '(0): 1' && h5dump -a /run/integrator '$T/pfull.h5' | grep -q '(0): 0' && ! cmp -s '$T/a_position' '$T/pa_position'"
+check "--integrator refuses other names" "! '$RUN' '$T/db.h5' --time 0.01 --integrator rk4 -o '$T/r3.h5' 2>/dev/null && [ ! -e '$T/r3.h5' ]"
+check "--integrator refused with --resume" "! '$RUN' --resume '$T/phalf.h5' --time 1 --integrator pec -o '$T/r4.h5' 2>/dev/null"
 # a run file from before the later controls (dt_floor, pairing_limit,
 # viscous_form, max_steps) and the paired share: resumed with their defaults
 cp "$T/half.h5" "$T/old.h5"
@@ -66,6 +85,12 @@ EOF
 OMP_NUM_THREADS=1 "$RUN" --resume "$T/old.h5" --time 0.12 -j 1 -q -o "$T/old_resumed.h5"; rc=$?
 h5dump -d /run/final/position -y -w 0 "$T/old_resumed.h5" | grep -v HDF5 >"$T/c_position"
 check "an older run file resumes, with the same result" "[ $rc -eq 0 ] && cmp -s '$T/a_position' '$T/c_position'"
+# a run file from before the integrator control ran pc, and resumes so
+cp "$T/phalf.h5" "$T/old_pc.h5"
+/usr/bin/python3 -c "import sys, h5py; del h5py.File(sys.argv[1], 'r+')['run'].attrs['integrator']" "$T/old_pc.h5"
+OMP_NUM_THREADS=1 "$RUN" --resume "$T/old_pc.h5" --time 0.12 -j 1 -q -o "$T/old_pc_resumed.h5"; rc=$?
+h5dump -d /run/final/position -y -w 0 "$T/old_pc_resumed.h5" | grep -v HDF5 >"$T/d_position"
+check "a run file without the integrator resumes with pc" "[ $rc -eq 0 ] && cmp -s '$T/pa_position' '$T/d_position'"
 check "physics options refused with --resume" "! '$RUN' --resume '$T/half.h5' --time 1 --cfl 0.1 -o '$T/r2.h5' 2>/dev/null"
 
 # an unstable time step (eq 28 factors of 5; --cfl 5 alone is capped by the

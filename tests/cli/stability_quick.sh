@@ -3,7 +3,8 @@
 # part of the stability study, and the claims of the study that its coarse
 # cases can check:
 #  - time step: every scene completes with the default eq-28 factors and with
-#    all three factors at 4 times the defaults (the margin of the defaults);
+#    all three factors at twice the defaults (the full study finds a margin
+#    of 2.8 with the default integrator, pec, and of 4 with pc);
 #  - rheology: plain Bingham with a shear-rate floor of 1e-9 is stopped by
 #    the time-step collapse guard, the Cross model (mu0 = 1e3 mu_B) completes;
 #  - terrain: one boundary layer leaks on the 40 degree slope (smooth and
@@ -31,8 +32,8 @@ rows() {
 ts=$T/st/timestep.csv
 check "time step: every default run completes" \
   "[ \$(rows '$ts' '\$c[\"factor_over_default\"] == 1 && \$c[\"outcome\"] != \"completed\"') -eq 0 ] && [ \$(rows '$ts' '\$c[\"factor_over_default\"] == 1') -ge 4 ]"
-check "time step: all factors at 4x the defaults complete in every scene" \
-  "[ \$(rows '$ts' '\$c[\"sweep\"] == \"all\" && \$c[\"value\"] == 4 && \$c[\"outcome\"] != \"completed\"') -eq 0 ] && [ \$(rows '$ts' '\$c[\"sweep\"] == \"all\" && \$c[\"value\"] == 4') -ge 3 ]"
+check "time step: all factors at 2x the defaults complete in every scene" \
+  "[ \$(rows '$ts' '\$c[\"sweep\"] == \"all\" && \$c[\"value\"] == 2 && \$c[\"outcome\"] != \"completed\"') -eq 0 ] && [ \$(rows '$ts' '\$c[\"sweep\"] == \"all\" && \$c[\"value\"] == 2') -ge 3 ]"
 
 rh=$T/st/rheology-column.csv
 check "rheology: plain Bingham (floor 1e-9) stops on the time-step collapse guard" \

@@ -3,7 +3,7 @@
  * plate) stepped with 1 and with 2 OpenMP threads end in the same state.
  * Every sum of the solver is a gather in a fixed neighbour order, so the
  * states are expected to agree to the last bit; the check allows round-off
- * (1e-12 relative to the scene size). */
+ * (1e-12 relative to the scene size). Both integrators (pc, pec). */
 #include <math.h>
 #include <omp.h>
 #include <stdlib.h>
@@ -114,6 +114,11 @@ int main(void) {
   compare("2D dam break", &a, 300);
   block(&b);
   compare("3D Cross block on a plate", &b, 150);
+  /* the two-evaluation integrator (the default, pec, keeps the last step's
+   * rates through the reordering) */
+  a.c.integrator = b.c.integrator = LSPH_INTEGRATOR_PC;
+  compare("2D dam break, pc", &a, 300);
+  compare("3D Cross block on a plate, pc", &b, 150);
   scene_free(&a);
   scene_free(&b);
   return test_summary("solver_threads");

@@ -51,7 +51,7 @@ typedef struct lsph_solver_controls {
   double alpha_pi, beta_pi; /* eq 10: 0.1, 0.01 */
   int delta_form;       /* enum lsph_delta_form (marrone) */
   int viscous_form;     /* enum lsph_viscous_form (stress) */
-  int integrator;       /* enum lsph_integrator (pc) */
+  int integrator;       /* enum lsph_integrator (pec) */
   double delta_xi, delta_eps; /* eqs 7-8: 0.1, 0.01 */
   double gravity;       /* m/s^2 along -z (9.81) */
   double density_band;  /* blow-up when |rho/rho0 - 1| exceeds it (0.3) */
