@@ -14,7 +14,9 @@
  *     23-24, or with --viscous-form morris the viscous part as Morris et al.
  *     1997's Laplacian with mu_eff) with gravity.
  * The pair loops over fluid neighbours (both passes) and over boundary
- * neighbours (pass 2) are SIMD loops; the rates' boundary loop is scalar. */
+ * neighbours (pass 2) are SIMD loops; the rates' boundary loop is scalar (a
+ * SIMD form of it was no faster: its short lists' loads bound it;
+ * docs/performance.md). */
 /* Generic tuning for this file: with the tuning -march=native picks on the
  * development machine (znver3 with GCC 12) the compiler uses the hardware
  * gather instructions for the loads by index in the SIMD pair loops, and
@@ -263,6 +265,16 @@ static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M
     gradient_sums(s, i, LSPH_KERNEL_CUBIC, 0, S, M, gr, near2);
 }
 
+/* The boundary list of fluid particle a (its indices, and the kernel
+ * factors the gradient pass stores), fetched while the fluid sums of the
+ * particles before it run: taken after the fluid sums, the short rows far
+ * apart are cache misses the hardware prefetcher does not foresee. */
+SPH_PREFETCH_INLINE void prefetch_boundary_list(const sph_pairs *P, size_t a) {
+  const int n = P->fb_n[a];
+  sph_pairs_prefetch(P->fb_j + a * (size_t)P->slots_fb, n * sizeof *P->fb_j);
+  sph_pairs_prefetch_w(P->fb_f + a * (size_t)P->slots_fb, sph_pairs_padded(n) * sizeof *P->fb_f);
+}
+
 void sph_fluid_gradients(lsph_sim *s) {
   sph_fluid_state *f = &s->f;
   const int dim = s->dim;
@@ -282,6 +294,7 @@ void sph_fluid_gradients(lsph_sim *s) {
     if (f->frozen[i]) continue; /* held at rest: its values stand (rest.c) */
     const double ri = f->rho[i];
     double S[3][3], M[3][3], gr[3], near2;
+    prefetch_boundary_list(&s->pairs, i + 2 < f->n ? i + 2 : i);
     gradient_sums_of_run(s, i, S, M, gr, &near2);
     /* strain rate D = (G + G^T)/2 = S/2 off the diagonal, deviatoric in the
      * space dimension */

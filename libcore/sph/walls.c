@@ -15,6 +15,15 @@
 #include "state.h"
 #include "viscosity.h"
 
+/* The list of active boundary particle q (indices and kernel values),
+ * fetched while the particles before it are summed: the rows are short and
+ * far apart, a cache miss each for the hardware prefetcher. */
+SPH_PREFETCH_INLINE void prefetch_list(const sph_pairs *P, size_t q) {
+  const int n = P->bf_n[q];
+  sph_pairs_prefetch(P->bf_i + q * (size_t)P->slots_bf, n * sizeof *P->bf_i);
+  sph_pairs_prefetch(P->bf_w + q * (size_t)P->slots_bf, n * sizeof *P->bf_w);
+}
+
 void sph_wall_extrapolate(lsph_sim *s) {
   const sph_fluid_state *f = &s->f;
   sph_boundary_state *b = &s->b;
@@ -25,6 +34,7 @@ void sph_wall_extrapolate(lsph_sim *s) {
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t q = 0; q < g->nbactive; q++) {
     size_t j = g->bactive[q];
+    prefetch_list(P, q + 2 < g->nbactive ? q + 2 : q);
     double sw = 0, sp = 0, sv[3] = {0, 0, 0}, sr0 = 0;
     const uint32_t *fi = P->bf_i + q * (size_t)P->slots_bf;
     const double *fw = P->bf_w + q * (size_t)P->slots_bf;
@@ -67,6 +77,7 @@ void sph_wall_stress(lsph_sim *s) {
   for (size_t q = 0; q < g->nbactive; q++) {
     size_t j = g->bactive[q];
     double st[T_N] = {0};
+    prefetch_list(P, q + 2 < g->nbactive ? q + 2 : q);
     if (b->friction[j] && b->sumw[j] > 0.0) {
       const uint32_t *fi = P->bf_i + q * (size_t)P->slots_bf;
       const double *fw = P->bf_w + q * (size_t)P->slots_bf;
