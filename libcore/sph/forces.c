@@ -151,13 +151,14 @@ static inline double keep(double x, uint64_t mask) {
   return x;
 }
 
-/* Sums of the gradient pass of fluid particle i: the symmetric part of the
- * velocity gradient, G + G^T (fluid and friction walls), and with Marrone's
+/* Sums of the gradient pass of fluid particle i: with shear (a scene that can
+ * have a viscous stress) the symmetric part of the velocity gradient, G + G^T
+ * (fluid and friction walls), else 0; with Marrone's
  * delta-SPH the density gradient gr and the symmetric renormalisation matrix
  * M; the squared distance to the nearest fluid neighbour. The loops run over
  * the padded lists (pairs.h) in blocks, one pair a lane; a pad gets F = 0. */
 SPH_INLINE void gradient_sums(lsph_sim *s, size_t i, const int kernel, const int marrone,
-                              double S[3][3], double M[3][3], double gr[3], double *near2_out) {
+                              const int viscous, double S[3][3], double M[3][3], double gr[3], double *near2_out) {
   sph_fluid_state *f = &s->f;
   const sph_boundary_state *b = &s->b;
   sph_pairs *P = &s->pairs;
@@ -193,8 +194,10 @@ SPH_INLINE void gradient_sums(lsph_sim *s, size_t i, const int kernel, const int
       double Vj = keep(nb[6][t], in);
       double ux = keep(Vj * (nb[3][t] - vxi), in), uy = keep(Vj * (nb[4][t] - vyi), in),
              uz = keep(Vj * (nb[5][t] - vzi), in);
-      s00 += ux * gx, s11 += uy * gy, s22 += uz * gz;
-      s01 += ux * gy + uy * gx, s02 += ux * gz + uz * gx, s12 += uy * gz + uz * gy;
+      if (viscous) {
+        s00 += ux * gx, s11 += uy * gy, s22 += uz * gz;
+        s01 += ux * gy + uy * gx, s02 += ux * gz + uz * gx, s12 += uy * gz + uz * gy;
+      }
       if (marrone) {
         double dr = keep(Vj * (nb[7][t] - ri), in);
         double wx = keep(Vj * dx, in), wy = keep(Vj * dy, in), wz = keep(Vj * dz, in);
@@ -231,8 +234,10 @@ SPH_INLINE void gradient_sums(lsph_sim *s, size_t i, const int kernel, const int
       double Vj = keep(bvol[j], in);
       double ux = keep(Vj * (bvx[j] - vxi), shear), uy = keep(Vj * (bvy[j] - vyi), shear),
              uz = keep(Vj * (bvz[j] - vzi), shear);
-      s00 += ux * gx, s11 += uy * gy, s22 += uz * gz;
-      s01 += ux * gy + uy * gx, s02 += ux * gz + uz * gx, s12 += uy * gz + uz * gy;
+      if (viscous) {
+        s00 += ux * gx, s11 += uy * gy, s22 += uz * gz;
+        s01 += ux * gy + uy * gx, s02 += ux * gz + uz * gx, s12 += uy * gz + uz * gy;
+      }
       if (marrone) {
         double dr = keep(Vj * (brho[j] - ri), in);
         double wx = keep(Vj * dx, in), wy = keep(Vj * dy, in), wz = keep(Vj * dz, in);
@@ -250,19 +255,28 @@ SPH_INLINE void gradient_sums(lsph_sim *s, size_t i, const int kernel, const int
   *near2_out = near2;
 }
 
-/* gradient_sums with the kernel and delta-SPH form of the run as constants. */
+/* gradient_sums with the kernel, the delta-SPH form and whether the scene
+ * has a viscous stress as constants. */
 static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M[3][3],
                                  double gr[3], double *near2) {
   const int wendland = s->k.type == LSPH_KERNEL_WENDLAND;
   const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
-  if (wendland && marrone)
-    gradient_sums(s, i, LSPH_KERNEL_WENDLAND, 1, S, M, gr, near2);
-  else if (wendland)
-    gradient_sums(s, i, LSPH_KERNEL_WENDLAND, 0, S, M, gr, near2);
-  else if (marrone)
-    gradient_sums(s, i, LSPH_KERNEL_CUBIC, 1, S, M, gr, near2);
-  else
-    gradient_sums(s, i, LSPH_KERNEL_CUBIC, 0, S, M, gr, near2);
+  const int shear = s->viscous;
+#define GRADIENT_CASE(W, D, V)                                                                \
+  if (wendland == (W) && marrone == (D) && shear == (V)) {                                  \
+    gradient_sums(s, i, (W) ? LSPH_KERNEL_WENDLAND : LSPH_KERNEL_CUBIC, (D), (V), S, M, gr, \
+                  near2);                                                                   \
+    return;                                                                                 \
+  }
+  GRADIENT_CASE(0, 1, 1)
+  GRADIENT_CASE(0, 1, 0)
+  GRADIENT_CASE(0, 0, 1)
+  GRADIENT_CASE(0, 0, 0)
+  GRADIENT_CASE(1, 1, 1)
+  GRADIENT_CASE(1, 1, 0)
+  GRADIENT_CASE(1, 0, 1)
+  GRADIENT_CASE(1, 0, 0)
+#undef GRADIENT_CASE
 }
 
 /* The boundary list of fluid particle a (its indices, and the kernel
@@ -452,9 +466,7 @@ void sph_fluid_rates(lsph_sim *s) {
   const int wall_shear = !s->c.free_slip;
   const int morris = s->c.viscous_form == LSPH_VISCOUS_MORRIS;
   const double grav = s->gravity;
-  int viscous = 0;
-  for (size_t q = 0; q < s->nmat; q++)
-    if (s->mat[q].mu_b > 0) viscous = 1;
+  const int viscous = s->viscous;
   double *pack = s->pairs.pack_r;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < f->n; i++) {

@@ -215,6 +215,10 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     s->mat[q].mu_b = mat->m[q].viscosity;
     s->mat[q].cohesion = mat->m[q].cohesion;
     s->mat[q].tan_phi = tan(mat->m[q].friction_angle_deg * M_PI / 180.0);
+    /* rheology.h: with mu_B = 0 only plain Bingham's tau_y / gdot is not 0 */
+    if (s->mat[q].mu_b > 0 ||
+        (c->rheology == LSPH_RHEO_BINGHAM && (s->mat[q].cohesion > 0 || s->mat[q].tan_phi > 0)))
+      s->viscous = 1;
   }
   /* h_max: the larger of the mass's thickness and its fall height to the
    * lowest terrain within its reach (fall_height.c) */

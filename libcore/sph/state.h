@@ -60,6 +60,10 @@ struct lsph_sim {
   double c0, h_max, gravity;
   size_t nmat;
   sph_material_row *mat;
+  int viscous;              /* some material can have a viscosity: mu_B > 0, or
+                               plain Bingham with a yield stress; else the
+                               velocity gradient, stresses and viscous forces
+                               are 0 and their sums are skipped */
   sph_fluid_state f;
   sph_boundary_state b;
   sph_cells cells;

@@ -72,7 +72,7 @@ void sph_wall_stress(lsph_sim *s) {
   sph_boundary_state *b = &s->b;
   const sph_cells *g = &s->cells;
   const sph_pairs *P = &s->pairs;
-  if (s->c.free_slip) return;
+  if (s->c.free_slip || !s->viscous) return; /* tau_b stays 0 */
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t q = 0; q < g->nbactive; q++) {
     size_t j = g->bactive[q];

@@ -72,6 +72,15 @@ check "the integrator is recorded (pec 1, pc 0), and the two differ" \
   "h5dump -a /run/integrator '$T/full.h5' | grep -q '(0): 1' && h5dump -a /run/integrator '$T/pfull.h5' | grep -q '(0): 0' && ! cmp -s '$T/a_position' '$T/pa_position'"
 check "--integrator refuses other names" "! '$RUN' '$T/db.h5' --time 0.01 --integrator rk4 -o '$T/r3.h5' 2>/dev/null && [ ! -e '$T/r3.h5' ]"
 check "--integrator refused with --resume" "! '$RUN' --resume '$T/phalf.h5' --time 1 --integrator pec -o '$T/r4.h5' 2>/dev/null"
+# an inviscid scene (water, mu = 0) skips the velocity gradient and stress
+# sums, which give 0: the same answer as a scene whose viscosity is taken
+# through them but rounds away (mu = 1e-300 Pa s)
+"$CASE" dam-break --column 0.2 --dp 0.02 --viscosity 1e-300 -o "$T/db_visc.h5" || fail=1
+OMP_NUM_THREADS=1 "$RUN" "$T/db_visc.h5" --time 0.12 -j 1 -q -o "$T/visc.h5" || fail=1
+check "inviscid economy: the answer of the full sums" "/usr/bin/python3 -c \"
+import sys, h5py, numpy
+a, b = (h5py.File(p)['/run/final/position'][:] for p in sys.argv[1:])
+sys.exit(not numpy.abs(a - b).max() <= 1e-12)\" '$T/full.h5' '$T/visc.h5'"
 # a run file from before the later controls (dt_floor, pairing_limit,
 # viscous_form, max_steps) and the paired share: resumed with their defaults
 cp "$T/half.h5" "$T/old.h5"
