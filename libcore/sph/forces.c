@@ -151,14 +151,15 @@ static inline double keep(double x, uint64_t mask) {
   return x;
 }
 
-/* Sums of the gradient pass of fluid particle i: with shear (a scene that can
- * have a viscous stress) the symmetric part of the velocity gradient, G + G^T
- * (fluid and friction walls), else 0; with Marrone's
+/* Sums of the gradient pass of fluid particle i: when viscous (a scene that
+ * can have a viscous stress, lsph_sim.viscous) the symmetric part of the
+ * velocity gradient, G + G^T (fluid and friction walls), else 0; with Marrone's
  * delta-SPH the density gradient gr and the symmetric renormalisation matrix
  * M; the squared distance to the nearest fluid neighbour. The loops run over
  * the padded lists (pairs.h) in blocks, one pair a lane; a pad gets F = 0. */
 SPH_INLINE void gradient_sums(lsph_sim *s, size_t i, const int kernel, const int marrone,
-                              const int viscous, double S[3][3], double M[3][3], double gr[3], double *near2_out) {
+                              const int viscous, double S[3][3], double M[3][3], double gr[3],
+                              double *near2_out) {
   sph_fluid_state *f = &s->f;
   const sph_boundary_state *b = &s->b;
   sph_pairs *P = &s->pairs;
@@ -261,9 +262,9 @@ static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M
                                  double gr[3], double *near2) {
   const int wendland = s->k.type == LSPH_KERNEL_WENDLAND;
   const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
-  const int shear = s->viscous;
+  const int viscous = s->viscous;
 #define GRADIENT_CASE(W, D, V)                                                                \
-  if (wendland == (W) && marrone == (D) && shear == (V)) {                                  \
+  if (wendland == (W) && marrone == (D) && viscous == (V)) {                                \
     gradient_sums(s, i, (W) ? LSPH_KERNEL_WENDLAND : LSPH_KERNEL_CUBIC, (D), (V), S, M, gr, \
                   near2);                                                                   \
     return;                                                                                 \
