@@ -67,23 +67,32 @@ int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file
   return LSPH_OK;
 }
 
+/* Read the column GROUP/NAME of n doubles into dst. */
+static int read_column(lsph_file *f, const char *group, const char *name, size_t n, double *dst,
+                       lsph_error *e) {
+  char p[64];
+  snprintf(p, sizeof p, "%s/%s", group, name);
+  size_t dims[2];
+  void *buf = NULL;
+  int rc = lsph_file_read_array(f, p, LSPH_F64, 1, dims, &buf, e);
+  if (rc) return rc;
+  if (dims[0] != n) {
+    free(buf);
+    return lsph_fail(e, LSPH_EDATA, "%s: %s has %zu particles, /fluid %zu", lsph_file_name(f), p,
+                     dims[0], n);
+  }
+  memcpy(dst, buf, n * sizeof(double));
+  free(buf);
+  return LSPH_OK;
+}
+
 int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_error *e) {
   int rc = lsph_file_require(f, CK, "a run file or checkpoint", e);
   if (rc) return rc;
   size_t dims[2];
   void *buf = NULL;
-  for (int k = 0; k < 7; k++) {
-    char p[64];
-    snprintf(p, sizeof p, CK "/%s", cols[k]);
-    if ((rc = lsph_file_read_array(f, p, LSPH_F64, 1, dims, &buf, e))) return rc;
-    if (dims[0] != s->f.n) {
-      free(buf);
-      return lsph_fail(e, LSPH_EDATA, "%s: checkpoint has %zu particles, /fluid %zu",
-                       lsph_file_name(f), dims[0], s->f.n);
-    }
-    memcpy(col_of(s, k), buf, dims[0] * sizeof(double));
-    free(buf);
-  }
+  for (int k = 0; k < 7; k++)
+    if ((rc = read_column(f, CK, cols[k], s->f.n, col_of(s, k), e))) return rc;
   if ((rc = lsph_file_read_array(f, CK "/id", LSPH_I64, 1, dims, &buf, e))) return rc;
   int64_t *id = buf;
   /* materials and masses follow the particles' rows */
@@ -130,18 +139,8 @@ int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_err
   s->pairs.valid = 0;
   s->have_good = 0;
   if (s->c.integrator == LSPH_INTEGRATOR_PEC && lsph_file_has(f, CK "/lagged")) {
-    for (int k = 0; k < NLAG; k++) {
-      char p[64];
-      snprintf(p, sizeof p, CK "/lagged/%s", lag_cols[k]);
-      if ((rc = lsph_file_read_array(f, p, LSPH_F64, 1, dims, &buf, e))) return rc;
-      if (dims[0] != s->f.n) {
-        free(buf);
-        return lsph_fail(e, LSPH_EDATA, "%s: checkpoint has %zu lagged rates, /fluid %zu",
-                         lsph_file_name(f), dims[0], s->f.n);
-      }
-      memcpy(lag_of(s, k), buf, dims[0] * sizeof(double));
-      free(buf);
-    }
+    for (int k = 0; k < NLAG; k++)
+      if ((rc = read_column(f, CK "/lagged", lag_cols[k], s->f.n, lag_of(s, k), e))) return rc;
     if ((rc = lsph_file_get_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
       return rc;
     s->lagged = 1;
