@@ -202,7 +202,9 @@ static int moved_too_far(const lsph_sim *s) {
 }
 
 /* Kernel values of the boundary's pairs at the current positions (the
- * fluid's pairs get theirs in the gradient pass, forces.c). */
+ * fluid's pairs get theirs in the gradient pass, forces.c): W for the wall
+ * passes, and F only on obstacle particles, for the obstacle force (the
+ * rates take a wall pair's F from the fluid's list). */
 static void boundary_kernel_values(lsph_sim *s) {
   sph_pairs *p = &s->pairs;
   const sph_fluid_state *f = &s->f;
@@ -216,17 +218,14 @@ static void boundary_kernel_values(lsph_sim *s) {
     size_t j = g->bactive[q];
     const uint32_t *fi = p->bf_i + q * (size_t)sbf;
     double *wv = p->bf_w + q * (size_t)sbf, *fv = p->bf_f + q * (size_t)sbf;
+    const int obstacle = b->kind[j] == LSPH_BND_OBSTACLE;
     for (int n = 0, nn = p->bf_n[q]; n < nn; n++) {
       size_t i = fi[n];
       double dx = b->x[j] - f->x[i], dy = b->y[j] - f->y[i], dz = b->z[j] - f->z[i];
       double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < sup2) {
-        double r = sqrt(r2);
-        wv[n] = sph_kernel_w(k, r);
-        fv[n] = sph_kernel_f(k, r);
-      } else {
-        wv[n] = fv[n] = 0.0;
-      }
+      double r = r2 < sup2 ? sqrt(r2) : 0.0;
+      wv[n] = r2 < sup2 ? sph_kernel_w(k, r) : 0.0;
+      if (obstacle) fv[n] = r2 < sup2 ? sph_kernel_f(k, r) : 0.0;
     }
   }
 }

@@ -42,7 +42,7 @@ typedef struct sph_pairs {
   int *fb_n;
   /* active boundary q: fluid neighbours */
   uint32_t *bf_i;
-  double *bf_w, *bf_f;          /* W and (dW/dr)/r */
+  double *bf_w, *bf_f;          /* W, and (dW/dr)/r on obstacle particles only */
   int *bf_n;
   /* per fluid particle, 8 doubles on a 64-byte line: x y z vx vy vz vol
    * rho of the evaluation, the neighbour's values of the gradient pass
