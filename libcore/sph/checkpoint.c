@@ -28,31 +28,35 @@ static double *lag_of(const lsph_sim *s, int k) {
   return c[k];
 }
 
+/* Write n doubles as the column GROUP/NAME. */
+static int write_column(lsph_file *f, const char *group, const char *name, size_t n,
+                        const double *src, const char *units, const char *desc, lsph_error *e) {
+  char p[64];
+  snprintf(p, sizeof p, "%s/%s", group, name);
+  size_t d1[1] = {n};
+  return lsph_file_write_array(f, p, LSPH_F64, 1, d1, src, units, desc, e);
+}
+
 int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file *f,
                          lsph_error *e) {
   int rc;
   lsph_file_remove(f, CK, e);
   if ((rc = lsph_file_make_group(f, CK, e))) return rc;
   size_t d1[1] = {s->f.n};
-  for (int k = 0; k < 7; k++) {
-    char p[64];
-    snprintf(p, sizeof p, CK "/%s", cols[k]);
-    if ((rc = lsph_file_write_array(f, p, LSPH_F64, 1, d1, col_of(s, k), k < 3 ? "m" : k < 6 ? "m/s" : "kg/m^3",
-                                    "solver state in its working order", e)))
+  for (int k = 0; k < 7; k++)
+    if ((rc = write_column(f, CK, cols[k], s->f.n, col_of(s, k),
+                           k < 3 ? "m" : k < 6 ? "m/s" : "kg/m^3",
+                           "solver state in its working order", e)))
       return rc;
-  }
   if ((rc = lsph_file_write_array(f, CK "/id", LSPH_I64, 1, d1, s->f.id, "1",
                                   "row in /fluid of each working slot", e)))
     return rc;
   if (s->lagged) {
     if ((rc = lsph_file_make_group(f, CK "/lagged", e))) return rc;
-    for (int k = 0; k < NLAG; k++) {
-      char p[64];
-      snprintf(p, sizeof p, CK "/lagged/%s", lag_cols[k]);
-      if ((rc = lsph_file_write_array(f, p, LSPH_F64, 1, d1, lag_of(s, k), lag_units[k],
-                                      "the last step's mid-point evaluation (pec)", e)))
+    for (int k = 0; k < NLAG; k++)
+      if ((rc = write_column(f, CK "/lagged", lag_cols[k], s->f.n, lag_of(s, k), lag_units[k],
+                             "the last step's mid-point evaluation (pec)", e)))
         return rc;
-    }
     if ((rc = lsph_file_set_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
       return rc;
   }

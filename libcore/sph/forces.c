@@ -286,8 +286,8 @@ static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M
  * apart are cache misses the hardware prefetcher does not foresee. */
 SPH_PREFETCH_INLINE void prefetch_boundary_list(const sph_pairs *P, size_t a) {
   const int n = P->fb_n[a];
-  sph_pairs_prefetch(P->fb_j + a * (size_t)P->slots_fb, n * sizeof *P->fb_j);
-  sph_pairs_prefetch_w(P->fb_f + a * (size_t)P->slots_fb, sph_pairs_padded(n) * sizeof *P->fb_f);
+  sph_pairs_prefetch(P->fb_j + a * (size_t)P->slots_fb, n * sizeof *P->fb_j, 0);
+  sph_pairs_prefetch(P->fb_f + a * (size_t)P->slots_fb, sph_pairs_padded(n) * sizeof *P->fb_f, 1);
 }
 
 void sph_fluid_gradients(lsph_sim *s) {

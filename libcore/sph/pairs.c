@@ -64,9 +64,6 @@ static inline void pad_list(uint32_t *a, int n) {
   for (int k = n, end = sph_pairs_padded(n); k < end; k++) a[k] = a[n - 1];
 }
 
-/* Slots rounded up to whole padding blocks. */
-static int whole_blocks(int slots) { return sph_pairs_padded(slots); }
-
 /* One scan for the pairs within support + skin; returns the largest
  * neighbour counts seen (which may exceed the slots, in which case the lists
  * are incomplete). */
@@ -155,8 +152,8 @@ static int build(lsph_sim *s, lsph_error *e) {
      * little more); more are made when a build finds more */
     double R = reach / s->dp;
     double lattice = s->dim == 2 ? M_PI * R * R : 4.0 / 3.0 * M_PI * R * R * R;
-    p->slots_ff = whole_blocks((int)(1.3 * lattice) + 8);
-    p->slots_fb = whole_blocks((int)(0.6 * lattice) + 8);
+    p->slots_ff = sph_pairs_padded((int)(1.3 * lattice) + 8); /* whole padding blocks */
+    p->slots_fb = sph_pairs_padded((int)(0.6 * lattice) + 8);
     p->slots_bf = (int)(0.6 * lattice) + 8;
   }
   int force = 0;
@@ -169,8 +166,8 @@ static int build(lsph_sim *s, lsph_error *e) {
     scan(s, reach * reach, &mff, &mfb, &mbf);
     if (mff <= p->slots_ff && mfb <= p->slots_fb && mbf <= p->slots_bf) break;
     /* more neighbours than slots somewhere: widen and scan again */
-    if (mff > p->slots_ff) p->slots_ff = whole_blocks(mff + mff / 4 + 4);
-    if (mfb > p->slots_fb) p->slots_fb = whole_blocks(mfb + mfb / 4 + 4);
+    if (mff > p->slots_ff) p->slots_ff = sph_pairs_padded(mff + mff / 4 + 4);
+    if (mfb > p->slots_fb) p->slots_fb = sph_pairs_padded(mfb + mfb / 4 + 4);
     if (mbf > p->slots_bf) p->slots_bf = mbf + mbf / 4 + 4;
     force = 1;
   }
@@ -223,9 +220,14 @@ static void boundary_kernel_values(lsph_sim *s) {
       size_t i = fi[n];
       double dx = b->x[j] - f->x[i], dy = b->y[j] - f->y[i], dz = b->z[j] - f->z[i];
       double r2 = dx * dx + dy * dy + dz * dz;
-      double r = r2 < sup2 ? sqrt(r2) : 0.0;
-      wv[n] = r2 < sup2 ? sph_kernel_w(k, r) : 0.0;
-      if (obstacle) fv[n] = r2 < sup2 ? sph_kernel_f(k, r) : 0.0;
+      if (r2 < sup2) {
+        double r = sqrt(r2);
+        wv[n] = sph_kernel_w(k, r);
+        if (obstacle) fv[n] = sph_kernel_f(k, r);
+      } else {
+        wv[n] = 0.0;
+        if (obstacle) fv[n] = 0.0;
+      }
     }
   }
 }

@@ -69,20 +69,18 @@ struct lsph_sim;
 static inline int sph_pairs_padded(int n) {
   return (n + SPH_PAIRS_BLOCK - 1) / SPH_PAIRS_BLOCK * SPH_PAIRS_BLOCK;
 }
-/* Fetch the cache lines of a row of the lists ahead of its use, to read or
- * (_w) to write. Always inlined, and so must be any function around them:
- * GCC takes a function of prefetches and loads as pure and drops a call to
- * it whose result goes unused. */
+/* Fetch the cache lines of a row of the lists ahead of its use, to read
+ * (write 0) or to write (write 1, a constant). Always inlined, and so must
+ * be any function around it: GCC takes a function of prefetches and loads
+ * as pure and drops a call to it whose result goes unused. */
 #define SPH_PREFETCH_INLINE static inline __attribute__((always_inline))
-SPH_PREFETCH_INLINE void sph_pairs_prefetch(const void *row, size_t bytes) {
+SPH_PREFETCH_INLINE void sph_pairs_prefetch(const void *row, size_t bytes, const int write) {
   const uintptr_t a = (uintptr_t)row;
   for (uintptr_t c = a & ~(uintptr_t)63; c < a + bytes; c += 64)
-    __builtin_prefetch((const void *)c, 0);
-}
-SPH_PREFETCH_INLINE void sph_pairs_prefetch_w(const void *row, size_t bytes) {
-  const uintptr_t a = (uintptr_t)row;
-  for (uintptr_t c = a & ~(uintptr_t)63; c < a + bytes; c += 64)
-    __builtin_prefetch((const void *)c, 1);
+    if (write)
+      __builtin_prefetch((const void *)c, 1);
+    else
+      __builtin_prefetch((const void *)c, 0);
 }
 /* The skin of the lists: a fraction of the smoothing length h. */
 #define SPH_PAIRS_SKIN 0.2

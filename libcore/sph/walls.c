@@ -20,8 +20,8 @@
  * far apart, a cache miss each for the hardware prefetcher. */
 SPH_PREFETCH_INLINE void prefetch_list(const sph_pairs *P, size_t q) {
   const int n = P->bf_n[q];
-  sph_pairs_prefetch(P->bf_i + q * (size_t)P->slots_bf, n * sizeof *P->bf_i);
-  sph_pairs_prefetch(P->bf_w + q * (size_t)P->slots_bf, n * sizeof *P->bf_w);
+  sph_pairs_prefetch(P->bf_i + q * (size_t)P->slots_bf, n * sizeof *P->bf_i, 0);
+  sph_pairs_prefetch(P->bf_w + q * (size_t)P->slots_bf, n * sizeof *P->bf_w, 0);
 }
 
 void sph_wall_extrapolate(lsph_sim *s) {
