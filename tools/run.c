@@ -61,7 +61,14 @@ static void help(void) {
       "Physics (defaults are the paper's):\n"
       "  --kernel cubic|wendland  smoothing kernel (cubic)\n"
       "  --h-factor F         h = F * dp (1.3 cubic, 1.5 wendland)\n"
-      "  --rheology cross|bingham|newtonian  (cross; newtonian uses mu_B)\n"
+      "  --rheology cross|bingham|newtonian|elastoplastic  (cross; newtonian uses mu_B;\n"
+      "                       elastoplastic: solid below the Mohr-Coulomb yield, no\n"
+      "                       creep, a Coulomb friction boundary; docs/solver.md)\n"
+      "  --poisson-ratio NU   elastoplastic: Poisson's ratio of the elastic part, in\n"
+      "                       [0, 0.49] (0.3); G = 3 (1 - 2 NU) / (2 (1 + NU)) rho0 c0^2\n"
+      "  --shear-modulus PA   elastoplastic: the shear modulus G instead (Pa)\n"
+      "  --basal-friction-angle DEG  elastoplastic: friction angle of the Coulomb\n"
+      "                       friction boundary, in [0, 90) (the material's)\n"
       "  --mu0-ratio R        Cross model mu0 / mu_B (1000)\n"
       "  --shear-floor G      1/s, shear-rate floor of plain Bingham (1e-9)\n"
       "  --free-slip          every boundary free slip (no wall shear)\n"
@@ -77,7 +84,7 @@ static void help(void) {
       "  --c0-beta B          the 10 above\n"
       "  --h-max M            height for c0 (default: the larger of the mass's\n"
       "                       thickness and its fall height to the lowest terrain)\n"
-      "  --alpha A            artificial viscosity alpha (0.1)\n"
+      "  --alpha A            artificial viscosity alpha (0.1; 1 with elastoplastic)\n"
       "  --beta B             artificial viscosity beta (0.01)\n"
       "  --delta none|plain|marrone  delta-SPH density diffusion (marrone)\n"
       "  --delta-xi X         delta-SPH coefficient (0.1)\n"
@@ -175,7 +182,7 @@ enum {
   O_TIME = 256, O_REST, O_REST_FRAC, O_REST_TIME, O_MAX_TIME, O_SNAP, O_SERIES, O_CKPT,
   O_CKPT_EVERY, O_RESUME, O_DRY, O_KERNEL, O_INTEG, O_HF, O_RHEO, O_MU0, O_FLOOR, O_FREE, O_CFL,
   O_VISC, O_FORCE, O_C0, O_C0B, O_HMAX, O_ALPHA, O_BETA, O_DELTA, O_XI, O_GRAV, O_BAND, O_DTFLOOR,
-  O_PAIRING, O_VFORM, O_MAX_STEPS, O_TARGET, O_FREEZE, O_HELP, O_VERSION
+  O_PAIRING, O_POISSON, O_SHEAR_MOD, O_BASAL, O_VFORM, O_MAX_STEPS, O_TARGET, O_FREEZE, O_HELP, O_VERSION
 };
 
 int main(int argc, char **argv) {
@@ -186,7 +193,7 @@ int main(int argc, char **argv) {
   memset(&rq, 0, sizeof rq);
   rq.checkpoint_every = 600;
   const char *out = NULL;
-  int have_time = 0, quiet = 0, physics = 0, ck_given = 0;
+  int have_time = 0, quiet = 0, physics = 0, ck_given = 0, alpha_given = 0;
   double target = 0; /* --target-error; 0: not asked */
   static const struct option opts[] = {
       {"output", required_argument, 0, 'o'}, {"threads", required_argument, 0, 'j'},
@@ -211,6 +218,9 @@ int main(int argc, char **argv) {
       {"freeze-speed", required_argument, 0, O_FREEZE},
       {"max-steps", required_argument, 0, O_MAX_STEPS},
       {"viscous-form", required_argument, 0, O_VFORM},
+      {"poisson-ratio", required_argument, 0, O_POISSON},
+      {"shear-modulus", required_argument, 0, O_SHEAR_MOD},
+      {"basal-friction-angle", required_argument, 0, O_BASAL},
       {"target-error", required_argument, 0, O_TARGET},
       {"help", no_argument, 0, O_HELP}, {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0}};
   int ch;
@@ -253,7 +263,21 @@ int main(int argc, char **argv) {
         if (!strcmp(optarg, "cross")) c.rheology = LSPH_RHEO_CROSS;
         else if (!strcmp(optarg, "bingham")) c.rheology = LSPH_RHEO_BINGHAM;
         else if (!strcmp(optarg, "newtonian")) c.rheology = LSPH_RHEO_NEWTONIAN;
-        else tool_usage_error("--rheology: '%s' is not cross, bingham or newtonian", optarg);
+        else if (!strcmp(optarg, "elastoplastic")) c.rheology = LSPH_RHEO_ELASTOPLASTIC;
+        else tool_usage_error("--rheology: '%s' is not cross, bingham, newtonian or elastoplastic",
+                              optarg);
+        break;
+      case O_POISSON: c.poisson_ratio = tool_parse_double("--poisson-ratio", optarg);
+        if (!(c.poisson_ratio >= 0 && c.poisson_ratio <= 0.49))
+          tool_usage_error("--poisson-ratio: %s is not in [0, 0.49]", optarg);
+        break;
+      case O_SHEAR_MOD: c.shear_modulus = tool_parse_double("--shear-modulus", optarg);
+        if (!(c.shear_modulus > 0 && c.shear_modulus <= 1e12))
+          tool_usage_error("--shear-modulus: %s Pa is not in (0, 1e12]", optarg);
+        break;
+      case O_BASAL: c.basal_friction_deg = tool_parse_double("--basal-friction-angle", optarg);
+        if (!(c.basal_friction_deg >= 0 && c.basal_friction_deg < 90))
+          tool_usage_error("--basal-friction-angle: %s degrees is not in [0, 90)", optarg);
         break;
       case O_MU0: c.mu0_ratio = tool_parse_double("--mu0-ratio", optarg);
         if (!(c.mu0_ratio >= 1)) tool_usage_error("--mu0-ratio: must be at least 1");
@@ -285,7 +309,7 @@ int main(int argc, char **argv) {
       case O_HMAX: c.h_max = tool_parse_double("--h-max", optarg);
         if (!(c.h_max > 0)) tool_usage_error("--h-max: must be positive");
         break;
-      case O_ALPHA: c.alpha_pi = tool_parse_double("--alpha", optarg); break;
+      case O_ALPHA: c.alpha_pi = tool_parse_double("--alpha", optarg); alpha_given = 1; break;
       case O_BETA: c.beta_pi = tool_parse_double("--beta", optarg); break;
       case O_DELTA:
         if (!strcmp(optarg, "none")) c.delta_form = LSPH_DELTA_NONE;
@@ -329,6 +353,9 @@ int main(int argc, char **argv) {
         tool_usage_error("unknown or incomplete option '%s'", on);
     }
   }
+  /* the elasto-plastic model's artificial viscosity damps its elastic
+   * waves (docs/solver.md, "Elasto-plastic") */
+  if (c.rheology == LSPH_RHEO_ELASTOPLASTIC && !alpha_given) c.alpha_pi = LSPH_EP_ALPHA;
   if (have_time && c.until_rest) tool_usage_error("give --time or --until-rest, not both");
   if (!have_time && !c.until_rest && !c.max_steps)
     tool_usage_error("give --time S, --until-rest or --max-steps N");

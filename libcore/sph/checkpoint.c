@@ -28,6 +28,13 @@ static double *lag_of(const lsph_sim *s, int k) {
   return c[k];
 }
 
+/* The elasto-plastic model's stress (state) and its rate (lagged). */
+static const char *stress_cols[T_N] = {"stress_xx", "stress_yy", "stress_zz",
+                                       "stress_xy", "stress_xz", "stress_yz"};
+static const char *stress_rate_cols[T_N] = {"stress_rate_xx", "stress_rate_yy",
+                                            "stress_rate_zz", "stress_rate_xy",
+                                            "stress_rate_xz", "stress_rate_yz"};
+
 /* Write n doubles as the column GROUP/NAME. */
 static int write_column(lsph_file *f, const char *group, const char *name, size_t n,
                         const double *src, const char *units, const char *desc, lsph_error *e) {
@@ -51,10 +58,18 @@ int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file
   if ((rc = lsph_file_write_array(f, CK "/id", LSPH_I64, 1, d1, s->f.id, "1",
                                   "row in /fluid of each working slot", e)))
     return rc;
+  for (int t = 0; s->plastic && t < T_N; t++)
+    if ((rc = write_column(f, CK, stress_cols[t], s->f.n, s->f.sig[t], "Pa",
+                           "deviatoric stress of the elasto-plastic model", e)))
+      return rc;
   if (s->lagged) {
     if ((rc = lsph_file_make_group(f, CK "/lagged", e))) return rc;
     for (int k = 0; k < NLAG; k++)
       if ((rc = write_column(f, CK "/lagged", lag_cols[k], s->f.n, lag_of(s, k), lag_units[k],
+                             "the last step's mid-point evaluation (pec)", e)))
+        return rc;
+    for (int t = 0; s->plastic && t < T_N; t++)
+      if ((rc = write_column(f, CK "/lagged", stress_rate_cols[t], s->f.n, s->f.dsig[t], "Pa/s",
                              "the last step's mid-point evaluation (pec)", e)))
         return rc;
     if ((rc = lsph_file_set_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
@@ -97,6 +112,8 @@ int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_err
   void *buf = NULL;
   for (int k = 0; k < 7; k++)
     if ((rc = read_column(f, CK, cols[k], s->f.n, col_of(s, k), e))) return rc;
+  for (int t = 0; s->plastic && t < T_N; t++)
+    if ((rc = read_column(f, CK, stress_cols[t], s->f.n, s->f.sig[t], e))) return rc;
   if ((rc = lsph_file_read_array(f, CK "/id", LSPH_I64, 1, dims, &buf, e))) return rc;
   int64_t *id = buf;
   /* materials and masses follow the particles' rows */
@@ -145,6 +162,9 @@ int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_err
   if (s->c.integrator == LSPH_INTEGRATOR_PEC && lsph_file_has(f, CK "/lagged")) {
     for (int k = 0; k < NLAG; k++)
       if ((rc = read_column(f, CK "/lagged", lag_cols[k], s->f.n, lag_of(s, k), e))) return rc;
+    for (int t = 0; s->plastic && t < T_N; t++)
+      if ((rc = read_column(f, CK "/lagged", stress_rate_cols[t], s->f.n, s->f.dsig[t], e)))
+        return rc;
     if ((rc = lsph_file_get_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
       return rc;
     s->lagged = 1;

@@ -4,7 +4,8 @@
 #include <string.h>
 
 #define CONTROLS_F64(X)                                                          \
-  X(h_factor) X(mu0_ratio) X(shear_floor) X(cfl) X(viscous_factor) X(force_factor) \
+  X(h_factor) X(mu0_ratio) X(shear_floor) X(poisson_ratio) X(shear_modulus)  \
+  X(basal_friction_deg) X(cfl) X(viscous_factor) X(force_factor) \
   X(c0) X(c0_beta) X(h_max) X(alpha_pi) X(beta_pi) X(delta_xi) X(delta_eps)      \
   X(gravity) X(density_band) X(dt_floor) X(pairing_limit) X(freeze_speed) X(end_time) \
   X(rest_fraction) X(rest_time) X(max_time) X(snapshot_every) X(series_every)
@@ -22,9 +23,10 @@ int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *
 #undef W
   if ((rc = lsph_file_set_attr_i64(f, "/run", "max_steps", (int64_t)c->max_steps, e))) return rc;
   const char *k = c->kernel == LSPH_KERNEL_WENDLAND ? "wendland" : "cubic";
-  const char *r = c->rheology == LSPH_RHEO_BINGHAM     ? "bingham"
-                  : c->rheology == LSPH_RHEO_NEWTONIAN ? "newtonian"
-                                                       : "cross";
+  const char *r = c->rheology == LSPH_RHEO_BINGHAM         ? "bingham"
+                  : c->rheology == LSPH_RHEO_NEWTONIAN     ? "newtonian"
+                  : c->rheology == LSPH_RHEO_ELASTOPLASTIC ? "elastoplastic"
+                                                           : "cross";
   if ((rc = lsph_file_set_attr_str(f, "/run", "kernel_name", k, e))) return rc;
   return lsph_file_set_attr_str(f, "/run", "rheology_name", r, e);
 }
@@ -33,7 +35,8 @@ int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *
  * (the default) stands, so that older runs can be resumed. */
 static int added_later(const char *name) {
   static const char *later[] = {"dt_floor", "pairing_limit", "viscous_form", "max_steps",
-                                "freeze_speed", "integrator"};
+                                "freeze_speed", "integrator", "poisson_ratio",
+                                "shear_modulus", "basal_friction_deg"};
   for (size_t k = 0; k < sizeof later / sizeof *later; k++)
     if (!strcmp(name, later[k])) return 1;
   return 0;

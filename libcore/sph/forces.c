@@ -32,6 +32,7 @@
 #include <string.h>
 
 #include "eos.h"
+#include "plasticity.h"
 #include "rheology.h"
 #include "state.h"
 #include "viscosity.h"
@@ -39,10 +40,13 @@
 void sph_fluid_pressure(lsph_sim *s) {
   sph_fluid_state *f = &s->f;
   const double c0 = s->c0;
+  const int plastic = s->plastic;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < f->n; i++) {
     double rho = f->rho[i], rho0 = s->mat[f->mat[i]].rho0;
     f->p[i] = sph_eos_pressure(rho, rho0, c0);
+    /* the elasto-plastic model's tension cut-off (plasticity.h) */
+    if (plastic && f->p[i] < s->mat[f->mat[i]].p_tension) f->p[i] = s->mat[f->mat[i]].p_tension;
     f->vol[i] = f->m[i] / rho;
     f->p_rho2[i] = f->p[i] / (rho * rho);
     f->sound[i] = sph_eos_sound(rho, rho0, c0);
@@ -151,122 +155,28 @@ static inline double keep(double x, uint64_t mask) {
   return x;
 }
 
-/* Sums of the gradient pass of fluid particle i: when viscous (a scene that
- * can have a viscous stress, lsph_sim.viscous) the symmetric part of the
- * velocity gradient, G + G^T (fluid and friction walls), else 0; with Marrone's
- * delta-SPH the density gradient gr and the symmetric renormalisation matrix
- * M; the squared distance to the nearest fluid neighbour. The loops run over
- * the padded lists (pairs.h) in blocks, one pair a lane; a pad gets F = 0. */
-SPH_INLINE void gradient_sums(lsph_sim *s, size_t i, const int kernel, const int marrone,
-                              const int viscous, double S[3][3], double M[3][3], double gr[3],
-                              double *near2_out) {
-  sph_fluid_state *f = &s->f;
-  const sph_boundary_state *b = &s->b;
-  sph_pairs *P = &s->pairs;
-  const sph_kernel kc = s->k, *k = &kc; /* a copy: no store in the loops can alias it */
-  const int wall_shear = !s->c.free_slip;
-  const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
-  const double vxi = f->vx[i], vyi = f->vy[i], vzi = f->vz[i];
-  const double ri = f->rho[i];
-  double s00 = 0, s01 = 0, s02 = 0, s11 = 0, s12 = 0, s22 = 0;
-  double m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
-  double gr0 = 0, gr1 = 0, gr2 = 0;
-  double near2 = INFINITY;
-  const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
-  double *fF = P->ff_f + i * (size_t)P->slots_ff;
-  const int nff = P->ff_n[i], eff = sph_pairs_padded(nff);
-  const int64_t nff64 = nff;
-  const double *pack = P->pack_f;
-  for (int c0 = 0; c0 < eff; c0 += CHUNK) {
-    const int cn = eff - c0 < CHUNK ? eff - c0 : CHUNK;
-    double nb[8][CHUNK] __attribute__((aligned(64))); /* x y z vx vy vz vol rho */
-    for (int t = 0; t < cn; t += SPH_PAIRS_BLOCK) load_block(pack, 8, fj + c0 + t, nb, t);
-#pragma omp simd reduction(+ : s00, s01, s02, s11, s12, s22, m00, m01, m02, m11, m12, m22, \
-                               gr0, gr1, gr2) reduction(min : near2)
-    for (int64_t t = 0; t < cn; t++) { /* 64-bit: no 32-bit lanes in the loop */
-      const int64_t n = c0 + t;
-      double dx = xi - nb[0][t], dy = yi - nb[1][t], dz = zi - nb[2][t];
-      double r2 = dx * dx + dy * dy + dz * dz;
-      near2 = n < nff64 && r2 < near2 ? r2 : near2;
-      double F = n < nff64 ? sph_kernel_f_r2(k, kernel, r2) : 0.0;
-      fF[n] = F;
-      const uint64_t in = lane_mask(F != 0.0);
-      double gx = keep(dx * F, in), gy = keep(dy * F, in), gz = keep(dz * F, in);
-      double Vj = keep(nb[6][t], in);
-      double ux = keep(Vj * (nb[3][t] - vxi), in), uy = keep(Vj * (nb[4][t] - vyi), in),
-             uz = keep(Vj * (nb[5][t] - vzi), in);
-      if (viscous) {
-        s00 += ux * gx, s11 += uy * gy, s22 += uz * gz;
-        s01 += ux * gy + uy * gx, s02 += ux * gz + uz * gx, s12 += uy * gz + uz * gy;
-      }
-      if (marrone) {
-        double dr = keep(Vj * (nb[7][t] - ri), in);
-        double wx = keep(Vj * dx, in), wy = keep(Vj * dy, in), wz = keep(Vj * dz, in);
-        gr0 += dr * gx, gr1 += dr * gy, gr2 += dr * gz;
-        m00 -= wx * gx, m01 -= wx * gy, m02 -= wx * gz;
-        m11 -= wy * gy, m12 -= wy * gz, m22 -= wz * gz;
-      }
-    }
-  }
-  const double *bx = b->x, *by = b->y, *bz = b->z, *bvx = b->vx, *bvy = b->vy, *bvz = b->vz;
-  const double *bvol = b->vol, *brho = b->rho;
-  const double *bfr = P->b_friction;
-  const double shear_on = wall_shear ? 1.0 : 0.0; /* a double: it enters the masks */
-  const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
-  double *bF = P->fb_f + i * (size_t)P->slots_fb;
-  const int nfb = P->fb_n[i], efb = sph_pairs_padded(nfb);
-  const int64_t nfb64 = nfb;
-  for (int c0 = 0; c0 < efb; c0 += CHUNK) {
-    const int cn = efb - c0 < CHUNK ? efb - c0 : CHUNK;
-    uint64_t jj[CHUNK];
-    for (int t = 0; t < cn; t++) jj[t] = bj[c0 + t];
-#pragma omp simd reduction(+ : s00, s01, s02, s11, s12, s22, m00, m01, m02, m11, m12, m22, \
-                               gr0, gr1, gr2)
-    for (int64_t t = 0; t < cn; t++) { /* 64-bit: no 32-bit lanes in the loop */
-      const int64_t n = c0 + t;
-      const size_t j = jj[t];
-      double dx = xi - bx[j], dy = yi - by[j], dz = zi - bz[j];
-      double r2 = dx * dx + dy * dy + dz * dz;
-      double F = n < nfb64 ? sph_kernel_f_r2(k, kernel, r2) : 0.0;
-      bF[n] = F;
-      const uint64_t in = lane_mask(F != 0.0);
-      const uint64_t shear = in & lane_mask(shear_on * bfr[j] != 0.0);
-      double gx = keep(dx * F, in), gy = keep(dy * F, in), gz = keep(dz * F, in);
-      double Vj = keep(bvol[j], in);
-      double ux = keep(Vj * (bvx[j] - vxi), shear), uy = keep(Vj * (bvy[j] - vyi), shear),
-             uz = keep(Vj * (bvz[j] - vzi), shear);
-      if (viscous) {
-        s00 += ux * gx, s11 += uy * gy, s22 += uz * gz;
-        s01 += ux * gy + uy * gx, s02 += ux * gz + uz * gx, s12 += uy * gz + uz * gy;
-      }
-      if (marrone) {
-        double dr = keep(Vj * (brho[j] - ri), in);
-        double wx = keep(Vj * dx, in), wy = keep(Vj * dy, in), wz = keep(Vj * dz, in);
-        gr0 += dr * gx, gr1 += dr * gy, gr2 += dr * gz;
-        m00 -= wx * gx, m01 -= wx * gy, m02 -= wx * gz;
-        m11 -= wy * gy, m12 -= wy * gz, m22 -= wz * gz;
-      }
-    }
-  }
-  S[0][0] = s00, S[0][1] = S[1][0] = s01, S[0][2] = S[2][0] = s02;
-  S[1][1] = s11, S[1][2] = S[2][1] = s12, S[2][2] = s22;
-  M[0][0] = m00, M[0][1] = M[1][0] = m01, M[0][2] = M[2][0] = m02;
-  M[1][1] = m11, M[1][2] = M[2][1] = m12, M[2][2] = m22;
-  gr[0] = gr0, gr[1] = gr1, gr[2] = gr2;
-  *near2_out = near2;
-}
+#define GRADIENT_SPIN 0
+#include "gradient_sums.h"
+#undef GRADIENT_SPIN
+#define GRADIENT_SPIN 1
+#include "gradient_sums.h"
+#undef GRADIENT_SPIN
 
 /* gradient_sums with the kernel, the delta-SPH form and whether the scene
  * has a viscous stress as constants. */
 static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M[3][3],
-                                 double gr[3], double *near2) {
+                                 double gr[3], double w[3], double *near2) {
   const int wendland = s->k.type == LSPH_KERNEL_WENDLAND;
   const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
-  const int viscous = s->viscous;
+  const int viscous = s->plastic ? 2 : s->viscous;
 #define GRADIENT_CASE(W, D, V)                                                                \
   if (wendland == (W) && marrone == (D) && viscous == (V)) {                                \
-    gradient_sums(s, i, (W) ? LSPH_KERNEL_WENDLAND : LSPH_KERNEL_CUBIC, (D), (V), S, M, gr, \
-                  near2);                                                                   \
+    if ((V) == 2)                                                                           \
+      gradient_sums_spin(s, i, (W) ? LSPH_KERNEL_WENDLAND : LSPH_KERNEL_CUBIC, (D), 1, S, M, \
+                         gr, w, near2);                                                     \
+    else                                                                                    \
+      gradient_sums(s, i, (W) ? LSPH_KERNEL_WENDLAND : LSPH_KERNEL_CUBIC, (D), (V), S, M,   \
+                    gr, w, near2);                                                          \
     return;                                                                                 \
   }
   GRADIENT_CASE(0, 1, 1)
@@ -277,6 +187,10 @@ static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M
   GRADIENT_CASE(1, 1, 0)
   GRADIENT_CASE(1, 0, 1)
   GRADIENT_CASE(1, 0, 0)
+  GRADIENT_CASE(0, 1, 2)
+  GRADIENT_CASE(0, 0, 2)
+  GRADIENT_CASE(1, 1, 2)
+  GRADIENT_CASE(1, 0, 2)
 #undef GRADIENT_CASE
 }
 
@@ -295,7 +209,7 @@ void sph_fluid_gradients(lsph_sim *s) {
   const int dim = s->dim;
   const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
   const double ratio = s->c.mu0_ratio, floor_ = s->c.shear_floor;
-  const int model = s->c.rheology;
+  const int model = s->c.rheology, plastic = s->plastic;
   double *pack = s->pairs.pack_f;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < f->n; i++) {
@@ -306,11 +220,15 @@ void sph_fluid_gradients(lsph_sim *s) {
   }
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t i = 0; i < f->n; i++) {
-    if (f->frozen[i]) continue; /* held at rest: its values stand (rest.c) */
+    if (f->frozen[i]) { /* held at rest: its values stand (rest.c), its stress too */
+      if (plastic)
+        for (int t = 0; t < T_N; t++) f->dsig[t][i] = 0.0;
+      continue;
+    }
     const double ri = f->rho[i];
-    double S[3][3], M[3][3], gr[3], near2;
+    double S[3][3], M[3][3], gr[3], w[3], near2;
     prefetch_boundary_list(&s->pairs, i + 2 < f->n ? i + 2 : i);
-    gradient_sums_of_run(s, i, S, M, gr, &near2);
+    gradient_sums_of_run(s, i, S, M, gr, w, &near2);
     /* strain rate D = (G + G^T)/2 = S/2 off the diagonal, deviatoric in the
      * space dimension */
     double D[T_N];
@@ -320,23 +238,38 @@ void sph_fluid_gradients(lsph_sim *s) {
     D[T_XY] = dim == 2 ? 0.0 : 0.5 * S[0][1];
     D[T_XZ] = 0.5 * S[0][2];
     D[T_YZ] = dim == 2 ? 0.0 : 0.5 * S[1][2];
-    double tr = (D[T_XX] + D[T_YY] + D[T_ZZ]) / dim;
+    /* the elasto-plastic model takes the 3D deviator (plane strain in 2D) */
+    double tr = (D[T_XX] + D[T_YY] + D[T_ZZ]) / (plastic ? 3 : dim);
     D[T_XX] -= tr;
     D[T_ZZ] -= tr;
-    if (dim == 3) D[T_YY] -= tr;
+    if (dim == 3 || plastic) D[T_YY] -= tr;
     double dd = D[T_XX] * D[T_XX] + D[T_YY] * D[T_YY] + D[T_ZZ] * D[T_ZZ] +
                 2.0 * (D[T_XY] * D[T_XY] + D[T_XZ] * D[T_XZ] + D[T_YZ] * D[T_YZ]);
     double gdot = sqrt(2.0 * dd);
     const sph_material_row *mr = &s->mat[f->mat[i]];
     double tau_y = sph_yield_stress(mr->cohesion, mr->tan_phi, f->p[i]);
     double mu = sph_effective_viscosity(model, mr->mu_b, ratio, floor_, tau_y, gdot);
+    f->near2[i] = near2;
+    if (plastic) {
+      /* the elastic-plastic stress of the state plus the viscous stress of
+       * mu_B; the stress rate (plasticity.h) */
+      double sg[T_N], wh[3] = {0.5 * w[0], 0.5 * w[1], 0.5 * w[2]}, rate[T_N];
+      for (int t = 0; t < T_N; t++) sg[t] = f->sig[t][i];
+      sph_ep_rate(sg, D, wh, mr->shear_modulus, rate);
+      mu = mr->mu_b;
+      for (int t = 0; t < T_N; t++) {
+        f->dsig[t][i] = rate[t];
+        f->tau[t][i] = sg[t] + 2.0 * mu * D[t];
+        f->tau_rho2[t][i] = f->tau[t][i] / (ri * ri);
+      }
+    } else {
+      for (int t = 0; t < T_N; t++) {
+        f->tau[t][i] = 2.0 * mu * D[t];
+        f->tau_rho2[t][i] = f->tau[t][i] / (ri * ri);
+      }
+    }
     f->gdot[i] = gdot;
     f->mu[i] = mu;
-    f->near2[i] = near2;
-    for (int t = 0; t < T_N; t++) {
-      f->tau[t][i] = 2.0 * mu * D[t];
-      f->tau_rho2[t][i] = f->tau[t][i] / (ri * ri);
-    }
     if (marrone) {
       double gg[3];
       renormalise(dim, M, gr, gg);
@@ -468,6 +401,12 @@ void sph_fluid_rates(lsph_sim *s) {
   const int morris = s->c.viscous_form == LSPH_VISCOUS_MORRIS;
   const double grav = s->gravity;
   const int viscous = s->viscous;
+  /* what of the velocity enters the wall pairs' artificial viscosity: the
+   * normal part alone on walls without shear, and on every wall with the
+   * elasto-plastic model, whose Coulomb friction boundary alone resists slip
+   * (viscosity.h); indexed by the wall particle's friction flag */
+  const int plastic = s->plastic;
+  const int av_slip[2] = {1, !wall_shear || plastic};
   double *pack = s->pairs.pack_r;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < f->n; i++) {
@@ -514,8 +453,7 @@ void sph_fluid_rates(lsph_sim *s) {
       double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
       double rb = b->rho[j], mb = b->rho0[j] * b->vol[j];
       drho += mb * (vi[0] * gw[0] + vi[1] * gw[1] + vi[2] * gw[2]);
-      double vr = sph_wall_approach(vi, dx, b->nx[j], b->ny[j], b->nz[j],
-                                    !(wall_shear && b->friction[j]));
+      double vr = sph_wall_approach(vi, dx, b->nx[j], b->ny[j], b->nz[j], av_slip[b->friction[j] != 0]);
       double Pib = vr < 0.0 ? sph_artificial_viscosity(
                                   alpha, beta, h, h2, vr, r2,
                                   0.5 * (ci + sph_eos_sound(rb, b->rho0[j], c0)), 0.5 * (ri + rb))
@@ -531,9 +469,15 @@ void sph_fluid_rates(lsph_sim *s) {
         acc[1] += cm * (vi[1] - b->vy[j]);
         acc[2] += cm * (vi[2] - b->vz[j]);
       } else if (viscous && wall_shear && b->friction[j]) {
+        /* the elasto-plastic model's friction boundary bounds the wall's
+         * shear traction (walls.c): the pair takes the wall's stress for
+         * both particles, so that the bound holds for the pair (the same
+         * force where the bound is not reached, tau_b ~ tau_i) */
         double S[T_N], o[3];
         double irb2 = 1.0 / (rb * rb);
         for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] * irb2;
+        if (plastic)
+          for (int tt = 0; tt < T_N; tt++) S[tt] = 2.0 * b->tau[tt][j] * irb2;
         tensor_dot(S, gw, o);
         acc[0] += mb * o[0];
         acc[1] += mb * o[1];

@@ -15,12 +15,38 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "eos.h"
+#include "plasticity.h"
 #include "state.h"
+
+/* The elasto-plastic stress of particle i moved as its density is
+ * (predictor: from sig0 by h dsig; corrector: 2 (sig0 + h dsig) - sig0,
+ * with h = dt/2, the form of eqs 25-27), each stage returned onto the yield
+ * surface at the pressure of the stage's density (plasticity.h); a density
+ * below that of the tension cut-off is raised to it, so that the state's
+ * mean stress stays at the apex (a mass that opens does not pull). */
+static void stress_stage(lsph_sim *s, size_t i, double h, int corrector) {
+  sph_fluid_state *f = &s->f;
+  const sph_material_row *m = &s->mat[f->mat[i]];
+  /* the mean stress of the state held at the apex (tension cracking) */
+  if (f->rho[i] < m->rho_tension) f->rho[i] = m->rho_tension;
+  double p = sph_eos_pressure(f->rho[i], m->rho0, s->c0);
+  if (p < m->p_tension) p = m->p_tension;
+  double sg[T_N];
+  for (int t = 0; t < T_N; t++) sg[t] = f->sig0[t][i] + h * f->dsig[t][i];
+  if (corrector) {
+    sph_ep_return(sg, m->cohesion, m->tan_phi, p);
+    for (int t = 0; t < T_N; t++) sg[t] = 2.0 * sg[t] - f->sig0[t][i];
+  }
+  sph_ep_return(sg, m->cohesion, m->tan_phi, p);
+  for (int t = 0; t < T_N; t++) f->sig[t][i] = sg[t];
+}
 
 int sph_integrate(lsph_sim *s, double dt, lsph_error *e) {
   sph_fluid_state *f = &s->f;
   const size_t n = f->n;
   const double hdt = 0.5 * dt;
+  const int plastic = s->plastic;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; i++) {
     f->x0[i] = f->x[i];
@@ -37,6 +63,10 @@ int sph_integrate(lsph_sim *s, double dt, lsph_error *e) {
     f->vy[i] += hdt * f->ay[i];
     f->vz[i] += hdt * f->az[i];
     f->rho[i] += hdt * f->drho[i];
+    if (plastic) {
+      for (int t = 0; t < T_N; t++) f->sig0[t][i] = f->sig[t][i];
+      stress_stage(s, i, hdt, 0);
+    }
   }
   s->have_good = 1;
   s->good_time = s->time;
@@ -58,6 +88,7 @@ int sph_integrate(lsph_sim *s, double dt, lsph_error *e) {
     f->vy[i] = 2.0 * vy - f->vy0[i];
     f->vz[i] = 2.0 * vz - f->vz0[i];
     f->rho[i] = 2.0 * rh - f->rho_0[i];
+    if (plastic) stress_stage(s, i, hdt, 1);
   }
   if (s->dim == 2)
     for (size_t i = 0; i < n; i++) f->y[i] = f->vy[i] = 0.0;
@@ -89,6 +120,10 @@ void sph_reorder(lsph_sim *s) {
   /* the rates and what the guards read, which a lagged step keeps */
   PERMUTE_D(ax); PERMUTE_D(ay); PERMUTE_D(az); PERMUTE_D(drho);
   PERMUTE_D(p); PERMUTE_D(mu); PERMUTE_D(wall_gap); PERMUTE_D(near2);
+  if (s->plastic) /* the stress of the state, and its lagged rate */
+    for (int t = 0; t < T_N; t++) {
+      PERMUTE_D(sig[t]); PERMUTE_D(sig0[t]); PERMUTE_D(dsig[t]);
+    }
 #undef PERMUTE_D
   int64_t *ti = (int64_t *)tmp;
   for (size_t k = 0; k < n; k++) ti[k] = f->id[ord[k]];

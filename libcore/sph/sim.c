@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "eos.h"
+#include "plasticity.h"
 #include "state.h"
 
 #define MAX_GRID_CELLS ((size_t)1 << 27)
@@ -16,6 +17,9 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   c->rheology = LSPH_RHEO_CROSS;
   c->mu0_ratio = 1000.0;
   c->shear_floor = 1e-9;
+  c->poisson_ratio = 0.3;
+  c->shear_modulus = 0.0;
+  c->basal_friction_deg = -1.0;
   c->cfl = 0.25;
   c->viscous_factor = 0.125;
   c->force_factor = 0.25;
@@ -45,10 +49,16 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
    &f->tau[0], &f->tau[1], &f->tau[2], &f->tau[3], &f->tau[4], &f->tau[5],                \
    &f->vol, &f->p_rho2, &f->sound, &f->tau_rho2[0], &f->tau_rho2[1],                      \
    &f->tau_rho2[2], &f->tau_rho2[3], &f->tau_rho2[4], &f->tau_rho2[5]}
+/* ... and those of the elasto-plastic model, allocated only for it */
+#define PLASTIC_ARRAYS(f)                                                                 \
+  {&f->sig[0], &f->sig[1], &f->sig[2], &f->sig[3], &f->sig[4], &f->sig[5],                \
+   &f->sig0[0], &f->sig0[1], &f->sig0[2], &f->sig0[3], &f->sig0[4], &f->sig0[5],          \
+   &f->dsig[0], &f->dsig[1], &f->dsig[2], &f->dsig[3], &f->dsig[4], &f->dsig[5]}
 
 static void fluid_free(sph_fluid_state *f) {
-  double **d[] = FLUID_ARRAYS(f);
+  double **d[] = FLUID_ARRAYS(f), **dp[] = PLASTIC_ARRAYS(f);
   for (size_t k = 0; k < sizeof d / sizeof *d; k++) free(*d[k]);
+  for (size_t k = 0; k < sizeof dp / sizeof *dp; k++) free(*dp[k]);
   free(f->mat);
   free(f->id);
   free(f->frozen);
@@ -57,14 +67,16 @@ static void fluid_free(sph_fluid_state *f) {
   memset(f, 0, sizeof *f);
 }
 
-static int fluid_alloc(sph_fluid_state *f, size_t n) {
+static int fluid_alloc(sph_fluid_state *f, size_t n, int plastic) {
   memset(f, 0, sizeof *f);
   f->n = n;
   size_t m = n ? n : 1;
-  double **d[] = FLUID_ARRAYS(f);
+  double **d[] = FLUID_ARRAYS(f), **dp[] = PLASTIC_ARRAYS(f);
   int bad = 0;
   for (size_t k = 0; k < sizeof d / sizeof *d; k++)
     if (!(*d[k] = calloc(m, sizeof(double)))) bad = 1;
+  for (size_t k = 0; plastic && k < sizeof dp / sizeof *dp; k++)
+    if (!(*dp[k] = calloc(m, sizeof(double)))) bad = 1;
   if (!(f->mat = calloc(m, sizeof *f->mat))) bad = 1;
   if (!(f->id = calloc(m, sizeof *f->id))) bad = 1;
   if (!(f->frozen = calloc(m, 1)) || !(f->moving = calloc(m, 1)) ||
@@ -191,6 +203,22 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     return lsph_fail(e, LSPH_EUSAGE, "controls: integrator %d is not pc or pec", c->integrator);
   if (!(c->cfl > 0) || !(c->viscous_factor > 0) || !(c->force_factor > 0))
     return lsph_fail(e, LSPH_EUSAGE, "controls: time-step factors must be positive");
+  if (c->rheology < LSPH_RHEO_CROSS || c->rheology > LSPH_RHEO_ELASTOPLASTIC)
+    return lsph_fail(e, LSPH_EUSAGE, "controls: rheology %d is not cross, bingham, newtonian or "
+                     "elastoplastic", c->rheology);
+  const int plastic = c->rheology == LSPH_RHEO_ELASTOPLASTIC;
+  if (plastic && !(c->poisson_ratio >= 0.0 && c->poisson_ratio < 0.5))
+    return lsph_fail(e, LSPH_EUSAGE, "controls: Poisson's ratio %g is not in [0, 0.5)",
+                     c->poisson_ratio);
+  if (plastic && !(c->shear_modulus >= 0.0 && isfinite(c->shear_modulus)))
+    return lsph_fail(e, LSPH_EUSAGE, "controls: shear modulus %g Pa is not >= 0",
+                     c->shear_modulus);
+  if (plastic && !(c->basal_friction_deg < 90.0))
+    return lsph_fail(e, LSPH_EUSAGE, "controls: basal friction angle %g is not below 90 degrees",
+                     c->basal_friction_deg);
+  if (plastic && c->viscous_form == LSPH_VISCOUS_MORRIS)
+    return lsph_fail(e, LSPH_EUSAGE, "controls: the elasto-plastic model takes the stress "
+                     "form of the viscous force, not morris");
   lsph_sim *s = calloc(1, sizeof *s);
   if (!s) return lsph_fail(e, LSPH_ENOMEM, "scene: out of memory");
   s->dim = dim;
@@ -204,7 +232,7 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
   s->nmat = mat->n;
   s->mat = calloc(mat->n, sizeof *s->mat);
   size_t nb = bin ? bin->n : 0, nf = fin->n;
-  if (!s->mat || fluid_alloc(&s->f, nf) || boundary_alloc(&s->b, nb) ||
+  if (!s->mat || fluid_alloc(&s->f, nf, plastic) || boundary_alloc(&s->b, nb) ||
       !(s->perm = calloc(nb + nf + 1, sizeof *s->perm)) ||
       !(s->scratch = calloc(nb + nf + 1, sizeof *s->scratch))) {
     lsph_sim_free(s);
@@ -215,11 +243,17 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     s->mat[q].mu_b = mat->m[q].viscosity;
     s->mat[q].cohesion = mat->m[q].cohesion;
     s->mat[q].tan_phi = tan(mat->m[q].friction_angle_deg * M_PI / 180.0);
-    /* rheology.h: with mu_B = 0 only plain Bingham's tau_y / gdot is not 0 */
-    if (s->mat[q].mu_b > 0 ||
+    /* rheology.h: with mu_B = 0 only plain Bingham's tau_y / gdot is not 0;
+     * the elasto-plastic stress is never 0 under load */
+    if (s->mat[q].mu_b > 0 || plastic ||
         (c->rheology == LSPH_RHEO_BINGHAM && (s->mat[q].cohesion > 0 || s->mat[q].tan_phi > 0)))
       s->viscous = 1;
+    double phib = c->basal_friction_deg >= 0 ? c->basal_friction_deg
+                                             : mat->m[q].friction_angle_deg;
+    s->mat[q].tan_phi_basal = tan(phib * M_PI / 180.0);
+    s->mat[q].p_tension = sph_ep_tension(s->mat[q].cohesion, s->mat[q].tan_phi);
   }
+  s->plastic = plastic;
   /* h_max: the larger of the mass's thickness and its fall height to the
    * lowest terrain within its reach (fall_height.c) */
   double fz0 = INFINITY, fz1 = -INFINITY;
@@ -250,6 +284,16 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
   s->c0 = c->c0 > 0 ? c->c0 : c->c0_beta * sqrt(s->gravity * s->h_max);
   if (!(s->c0 > 0))
     return lsph_sim_free(s), lsph_fail(e, LSPH_EUSAGE, "controls: speed of sound %g is not positive", s->c0);
+  /* G from the given modulus or from the EOS's bulk modulus K = rho0 c0^2
+   * and Poisson's ratio (plasticity.h) */
+  for (size_t q = 0; q < s->nmat; q++) {
+    double nu = c->poisson_ratio, K = s->mat[q].rho0 * s->c0 * s->c0;
+    s->mat[q].shear_modulus = !plastic               ? 0.0
+                              : c->shear_modulus > 0 ? c->shear_modulus
+                                                     : 1.5 * (1.0 - 2.0 * nu) / (1.0 + nu) * K;
+    double pt = s->mat[q].p_tension;
+    s->mat[q].rho_tension = plastic && isfinite(pt) ? sph_eos_density(pt, s->mat[q].rho0, s->c0) : 0.0;
+  }
   /* lattice over boundary and fluid */
   double llo[3], lhi[3];
   for (int a = 0; a < 3; a++) {

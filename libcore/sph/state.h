@@ -17,6 +17,11 @@ enum { T_XX = 0, T_YY, T_ZZ, T_XY, T_XZ, T_YZ, T_N };
 
 typedef struct sph_material_row {
   double rho0, mu_b, cohesion, tan_phi;
+  /* the elasto-plastic model (plasticity.h): shear modulus, Pa; the mean
+   * stress of the tension cut-off, Pa; tan of the friction boundary's
+   * angle; the density of the cut-off */
+  double shear_modulus, p_tension, tan_phi_basal;
+  double rho_tension; /* the density of p_tension by the EOS (0: none) */
 } sph_material_row;
 
 typedef struct sph_fluid_state {
@@ -40,6 +45,10 @@ typedef struct sph_fluid_state {
    * has been still, and this step's "moving" mark */
   uint8_t *frozen, *moving;
   double *still;      /* s */
+  /* the elasto-plastic model (plasticity.h): the deviatoric stress (state,
+   * Pa), its value at the start of the step, and its rate (Pa/s, derived
+   * per evaluation; with pec the lagged rate of the last mid-point) */
+  double *sig[T_N], *sig0[T_N], *dsig[T_N];
 } sph_fluid_state;
 
 typedef struct sph_boundary_state {
@@ -60,6 +69,7 @@ struct lsph_sim {
   double c0, h_max, gravity;
   size_t nmat;
   sph_material_row *mat;
+  int plastic;              /* the elasto-plastic model: a stress state */
   int viscous;              /* some material can have a viscosity: mu_B > 0, or
                                plain Bingham with a yield stress; else the
                                velocity gradient, stresses and viscous forces

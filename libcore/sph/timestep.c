@@ -13,6 +13,8 @@ double sph_time_step(lsph_sim *s, int *limit) {
 #pragma omp parallel for schedule(static) reduction(max : cmax, v2max, numax, a2max)
   for (size_t i = 0; i < f->n; i++) {
     double c = sph_eos_sound(f->rho[i], s->mat[f->mat[i]].rho0, s->c0);
+    /* the elasto-plastic model: the P-wave speed (plasticity.h) */
+    if (s->plastic) c = sqrt(c * c + 4.0 * s->mat[f->mat[i]].shear_modulus / (3.0 * f->rho[i]));
     if (c > cmax) cmax = c;
     double v2 = f->vx[i] * f->vx[i] + f->vy[i] * f->vy[i] + f->vz[i] * f->vz[i];
     if (v2 > v2max) v2max = v2;

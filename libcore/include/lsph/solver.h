@@ -21,7 +21,16 @@ extern "C" {
 #endif
 
 enum lsph_kernel_type { LSPH_KERNEL_CUBIC = 0, LSPH_KERNEL_WENDLAND = 1 };
-enum lsph_rheology { LSPH_RHEO_CROSS = 0, LSPH_RHEO_BINGHAM = 1, LSPH_RHEO_NEWTONIAN = 2 };
+/* The rheology: the paper's Cross model, plain Bingham, Newtonian, or the
+ * elasto-plastic model (docs/solver.md, "Elasto-plastic"): a hypoelastic
+ * deviatoric stress (Jaumann rate) bounded by Drucker-Prager matched to
+ * Mohr-Coulomb, solid below yield, with a Coulomb friction boundary. */
+enum lsph_rheology {
+  LSPH_RHEO_CROSS = 0,
+  LSPH_RHEO_BINGHAM = 1,
+  LSPH_RHEO_NEWTONIAN = 2,
+  LSPH_RHEO_ELASTOPLASTIC = 3
+};
 enum lsph_delta_form { LSPH_DELTA_NONE = 0, LSPH_DELTA_PLAIN = 1, LSPH_DELTA_MARRONE = 2 };
 /* The viscous force: the divergence of the stress tau = 2 mu_eff D' (the
  * paper's eqs 23-24), or Morris et al. 1997's pairwise Laplacian with the
@@ -35,6 +44,12 @@ enum lsph_viscous_form { LSPH_VISCOUS_STRESS = 0, LSPH_VISCOUS_MORRIS = 1 };
 enum lsph_integrator { LSPH_INTEGRATOR_PC = 0, LSPH_INTEGRATOR_PEC = 1 };
 enum lsph_dt_limit { LSPH_DT_CFL = 0, LSPH_DT_VISCOUS = 1, LSPH_DT_FORCE = 2 };
 
+/* The artificial viscosity's alpha for the elasto-plastic model (lsph-run
+ * takes it when --alpha is not given): 1, as in elasto-plastic SPH for soils
+ * (Bui et al. 2008); with the paper's 0.1 the elastic waves of a mass at
+ * rest ring on and ratchet it down a slope (docs/solver.md). */
+#define LSPH_EP_ALPHA 1.0
+
 /* Every physical and numerical control; lsph_solver_defaults gives the
  * paper's values. Zero in the "auto" fields means: derive from the scene. */
 typedef struct lsph_solver_controls {
@@ -43,6 +58,13 @@ typedef struct lsph_solver_controls {
   int rheology;         /* enum lsph_rheology (cross) */
   double mu0_ratio;     /* mu0 / mu_B of the Cross model (1000, eq 20) */
   double shear_floor;   /* 1/s, floor on the shear rate for Bingham (1e-9) */
+  /* the elasto-plastic model (rheology elastoplastic) */
+  double poisson_ratio; /* nu of the elastic part (0.3): G = 3 (1 - 2 nu) /
+                           (2 (1 + nu)) K with K = rho0 c0^2 the EOS's bulk
+                           modulus, unless shear_modulus is given */
+  double shear_modulus; /* Pa, G; 0: from poisson_ratio and c0 (the default) */
+  double basal_friction_deg; /* degrees, friction angle of the Coulomb friction
+                           boundary; < 0: the material's own (the default) */
   int free_slip;        /* 1: every boundary free slip, whatever the file says */
   double cfl, viscous_factor, force_factor; /* eq 28: 0.25, 0.125, 0.25 */
   double c0;            /* m/s, speed of sound; 0: c0_beta sqrt(g h_max) */

@@ -1,0 +1,81 @@
+/* The elasto-plastic material (docs/solver.md, "Elasto-plastic"): after
+ * Bui et al. 2008 (Int. J. Numer. Anal. Meth. Geomech. 32:1537), with the
+ * pressure from the EOS of the weakly compressible scheme and a
+ * hypoelastic, perfectly plastic deviatoric stress s:
+ *
+ *   Jaumann rate:  ds/dt = 2 G D' + W s - s W,
+ *     D' = D - tr(D)/3 I the deviatoric strain rate (3D deviator; in 2D
+ *     plane strain, D_yy = 0), W = (L - L^T)/2 the spin, L = grad v;
+ *   yield, Drucker-Prager matched to Mohr-Coulomb in simple shear:
+ *     sqrt(J2) <= tau_y = c + p tan(phi),  J2 = s:s / 2,
+ *     so that a mass sheared along a plane with equal normal stresses
+ *     mobilises tau = c + sigma_n tan(phi) on it (Coulomb's law, and the
+ *     paper's eq 19 measured as the Cross model measures it);
+ *   return mapping, non-associated with dilatancy psi = 0 (the plastic flow
+ *     keeps the volume, so the pressure is left to the EOS): s is scaled
+ *     back radially onto the yield surface;
+ *   tension cracking: at the apex p_t = -c / tan(phi) the strength is 0; a
+ *     mean stress beyond it is held at p_t (no tension beyond the apex;
+ *     for c = 0 no tension at all, which also removes the tensile
+ *     instability of the pressure) and s is set to 0.
+ * The time step adds the shear wave to the sound speed: the P-wave speed
+ * sqrt(c^2 + 4 G / (3 rho)) enters the CFL condition. */
+#ifndef LSPH_SPH_PLASTICITY_H
+#define LSPH_SPH_PLASTICITY_H
+
+#include <math.h>
+
+#include "state.h"
+
+/* The mean stress below which the material cracks, Pa (-inf when it has no
+ * friction: a purely cohesive material keeps its strength in tension). */
+static inline double sph_ep_tension(double cohesion, double tan_phi) {
+  return tan_phi > 0.0 ? -cohesion / tan_phi : -INFINITY;
+}
+
+/* The Drucker-Prager strength sqrt(J2) at pressure p (0 at and beyond the
+ * apex). */
+static inline double sph_ep_strength(double cohesion, double tan_phi, double p) {
+  double t = cohesion + p * tan_phi;
+  return t > 0.0 ? t : 0.0;
+}
+
+/* sqrt(J2) of a deviatoric stress s (components T_XX..T_YZ). */
+static inline double sph_ep_sqrt_j2(const double s[T_N]) {
+  double d = s[T_XX] * s[T_XX] + s[T_YY] * s[T_YY] + s[T_ZZ] * s[T_ZZ] +
+             2.0 * (s[T_XY] * s[T_XY] + s[T_XZ] * s[T_XZ] + s[T_YZ] * s[T_YZ]);
+  return sqrt(0.5 * d);
+}
+
+/* The return mapping: s scaled back onto the yield surface at pressure p
+ * (tension cracking beyond the apex). Returns 1 when s was at or beyond
+ * yield (plastic), 0 when elastic. */
+static inline int sph_ep_return(double s[T_N], double cohesion, double tan_phi, double p) {
+  double ty = sph_ep_strength(cohesion, tan_phi, p);
+  double j = sph_ep_sqrt_j2(s);
+  if (j <= ty) return 0;
+  double r = j > 0.0 ? ty / j : 0.0;
+  for (int t = 0; t < T_N; t++) s[t] *= r;
+  return 1;
+}
+
+/* The Jaumann rate of s: 2 G D' + W s - s W, with D' the deviatoric strain
+ * rate (components T_XX..T_YZ) and the spin w = (L - L^T)/2 given by its
+ * three components w_xy, w_xz, w_yz (w_ab = (dv_a/dx_b - dv_b/dx_a)/2). */
+static inline void sph_ep_rate(const double s[T_N], const double Dd[T_N], const double w[3],
+                               double G, double out[T_N]) {
+  /* full matrices: S symmetric, W antisymmetric */
+  const double S[3][3] = {{s[T_XX], s[T_XY], s[T_XZ]},
+                          {s[T_XY], s[T_YY], s[T_YZ]},
+                          {s[T_XZ], s[T_YZ], s[T_ZZ]}};
+  const double W[3][3] = {{0.0, w[0], w[1]}, {-w[0], 0.0, w[2]}, {-w[1], -w[2], 0.0}};
+  static const int ia[T_N] = {0, 1, 2, 0, 0, 1}, ib[T_N] = {0, 1, 2, 1, 2, 2};
+  for (int t = 0; t < T_N; t++) {
+    const int a = ia[t], b = ib[t];
+    double r = 0.0;
+    for (int c = 0; c < 3; c++) r += W[a][c] * S[c][b] - S[a][c] * W[c][b];
+    out[t] = 2.0 * G * Dd[t] + r;
+  }
+}
+
+#endif
