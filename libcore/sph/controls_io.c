@@ -5,7 +5,7 @@
 
 #define CONTROLS_F64(X)                                                          \
   X(h_factor) X(mu0_ratio) X(shear_floor) X(poisson_ratio) X(shear_modulus)  \
-  X(basal_friction_deg) X(cfl) X(viscous_factor) X(force_factor) \
+  X(basal_friction_deg) X(ep_damping) X(cfl) X(viscous_factor) X(force_factor) \
   X(c0) X(c0_beta) X(h_max) X(alpha_pi) X(beta_pi) X(delta_xi) X(delta_eps)      \
   X(gravity) X(density_band) X(dt_floor) X(pairing_limit) X(freeze_speed) X(end_time) \
   X(rest_fraction) X(rest_time) X(max_time) X(snapshot_every) X(series_every)
@@ -36,7 +36,7 @@ int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *
 static int added_later(const char *name) {
   static const char *later[] = {"dt_floor", "pairing_limit", "viscous_form", "max_steps",
                                 "freeze_speed", "integrator", "poisson_ratio",
-                                "shear_modulus", "basal_friction_deg"};
+                                "shear_modulus", "basal_friction_deg", "ep_damping"};
   for (size_t k = 0; k < sizeof later / sizeof *later; k++)
     if (!strcmp(name, later[k])) return 1;
   return 0;

@@ -256,10 +256,10 @@ void sph_fluid_gradients(lsph_sim *s) {
       double sg[T_N], wh[3] = {0.5 * w[0], 0.5 * w[1], 0.5 * w[2]}, rate[T_N];
       for (int t = 0; t < T_N; t++) sg[t] = f->sig[t][i];
       sph_ep_rate(sg, D, wh, mr->shear_modulus, rate);
-      mu = mr->mu_b;
+      mu = mr->mu_b + mr->mu_damping;
       for (int t = 0; t < T_N; t++) {
         f->dsig[t][i] = rate[t];
-        f->tau[t][i] = sg[t] + 2.0 * mu * D[t];
+        f->tau[t][i] = sg[t];
         f->tau_rho2[t][i] = f->tau[t][i] / (ri * ri);
       }
     } else {
@@ -285,6 +285,38 @@ static inline void tensor_dot(const double t[T_N], const double v[3], double out
   out[0] = t[T_XX] * v[0] + t[T_XY] * v[1] + t[T_XZ] * v[2];
   out[1] = t[T_XY] * v[0] + t[T_YY] * v[1] + t[T_YZ] * v[2];
   out[2] = t[T_XZ] * v[0] + t[T_YZ] * v[1] + t[T_ZZ] * v[2];
+}
+
+/* The Coulomb friction boundary of the elasto-plastic model, on the
+ * forces a fluid particle takes from the wall (per unit mass): the shear
+ * part ws (the wall-stress sum) is added with its component along the
+ * particle's wall normal n (the kernel-weighted normal of its wall
+ * neighbours, wn) in full, and its tangential component bounded by
+ *   |ws_t| <= tan(phi_b) max((wp + ws) . n, 0),
+ * wp the pressure and artificial-viscosity part of the wall's force: the
+ * base's friction never exceeds tan(phi_b) times the normal force that
+ * presses the particle on it. n and the scale r of the tangential part are
+ * kept (wall_n, wall_r) for the obstacle force (walls.c). */
+static inline void coulomb_bound(double tan_phi_b, const double wp[3], const double wn[3],
+                                 const double ws[3], double acc[3], double n_out[3],
+                                 double *r_out) {
+  double nm = sqrt(wn[0] * wn[0] + wn[1] * wn[1] + wn[2] * wn[2]);
+  n_out[0] = n_out[1] = n_out[2] = 0.0;
+  *r_out = 1.0;
+  if (!(nm > 0.0)) {
+    for (int d = 0; d < 3; d++) acc[d] += ws[d];
+    return;
+  }
+  const double n[3] = {wn[0] / nm, wn[1] / nm, wn[2] / nm};
+  double sn = ws[0] * n[0] + ws[1] * n[1] + ws[2] * n[2];
+  double t[3] = {ws[0] - sn * n[0], ws[1] - sn * n[1], ws[2] - sn * n[2]};
+  double tm = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  double pn = wp[0] * n[0] + wp[1] * n[1] + wp[2] * n[2] + sn;
+  double bound = tan_phi_b * (pn > 0.0 ? pn : 0.0);
+  double r = tm > bound ? bound / tm : 1.0;
+  for (int d = 0; d < 3; d++) acc[d] += sn * n[d] + r * t[d];
+  for (int d = 0; d < 3; d++) n_out[d] = n[d];
+  *r_out = r;
 }
 
 /* The fluid neighbours' sums of the rates pass of fluid particle i: the
@@ -321,7 +353,7 @@ SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int delta, c
     for (int t = 0; t < cn; t += SPH_PAIRS_BLOCK) {
       load_block(pack, 24, fj + c0 + t, na, t);
       load_block(pack + 8, 24, fj + c0 + t, nc, t);
-      if (visc == 1) load_block(pack + 16, 24, fj + c0 + t, nt, t);
+      if (visc == 1 || visc == 3) load_block(pack + 16, 24, fj + c0 + t, nt, t);
     }
     const double *Fc = fF + c0;
 #pragma omp simd reduction(+ : drho, ax, ay, az)
@@ -347,11 +379,12 @@ SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int delta, c
                               lane_mask(vr < 0.0));
       const double coef = mj * (Pi + nc[4][t] + Pij);
       double tx = -coef * gx, ty = -coef * gy, tz = -coef * gz;
-      if (visc == 2) {
+      if (visc == 2 || visc == 3) {
         /* Morris et al. 1997: m_j (mu_i + mu_j) x.gradW / (rho_i rho_j (r^2 + 0.01 h^2)) v_ij */
         const double cm = mj * (mui + nc[6][t]) / (ri * rj) * r2 * F / (r2 + h2v);
         tx += cm * ux, ty += cm * uy, tz += cm * uz;
-      } else if (visc == 1) {
+      }
+      if (visc == 1 || visc == 3) {
         const double S0 = t0 + nt[0][t], S1 = t1 + nt[1][t], S2 = t2 + nt[2][t],
                      S3 = t3 + nt[3][t], S4 = t4 + nt[4][t], S5 = t5 + nt[5][t];
         tx += mj * (S0 * gx + S3 * gy + S4 * gz);
@@ -371,7 +404,10 @@ SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int delta, c
 static void rates_fluid_sums_of_run(const lsph_sim *s, size_t i, int viscous, double *drho,
                                     double acc[3]) {
   const int form = s->c.delta_form;
-  const int visc = !viscous ? 0 : s->c.viscous_form == LSPH_VISCOUS_MORRIS ? 2 : 1;
+  const int visc = s->plastic                                 ? 3
+                   : !viscous                                  ? 0
+                   : s->c.viscous_form == LSPH_VISCOUS_MORRIS ? 2
+                                                               : 1;
 #define RATES_CASE(D, V)                          \
   if (form == (D) && visc == (V)) {               \
     rates_fluid_sums(s, i, (D), (V), drho, acc); \
@@ -386,6 +422,9 @@ static void rates_fluid_sums_of_run(const lsph_sim *s, size_t i, int viscous, do
   RATES_CASE(LSPH_DELTA_NONE, 1)
   RATES_CASE(LSPH_DELTA_NONE, 2)
   RATES_CASE(LSPH_DELTA_NONE, 0)
+  RATES_CASE(LSPH_DELTA_MARRONE, 3)
+  RATES_CASE(LSPH_DELTA_PLAIN, 3)
+  RATES_CASE(LSPH_DELTA_NONE, 3)
 #undef RATES_CASE
 }
 
@@ -436,6 +475,7 @@ void sph_fluid_rates(lsph_sim *s) {
     double ti[T_N];
     for (int t = 0; t < T_N; t++) ti[t] = f->tau_rho2[t][i];
     double acc[3], drho;
+    double wp[3] = {0, 0, 0}, wn[3] = {0, 0, 0}, ws[3] = {0, 0, 0}; /* plastic */
     double best_r2 = s->k.support2, gap = INFINITY; /* within the support only */
     rates_fluid_sums_of_run(s, i, viscous, &drho, acc);
     const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
@@ -462,7 +502,21 @@ void sph_fluid_rates(lsph_sim *s) {
       acc[0] -= coef * gw[0];
       acc[1] -= coef * gw[1];
       acc[2] -= coef * gw[2];
-      if (viscous && morris && wall_shear && b->friction[j]) {
+      if (plastic) { /* the pressure part and the normals, for the friction bound */
+        for (int d = 0; d < 3; d++) wp[d] -= coef * gw[d];
+        wn[0] -= b->nx[j] * F, wn[1] -= b->ny[j] * F, wn[2] -= b->nz[j] * F;
+      }
+      if (plastic && wall_shear && b->friction[j]) {
+        /* the elasto-plastic model: its damping viscosity (Morris's form)
+         * and the stress, the shear that the friction boundary bounds
+         * (coulomb_bound) */
+        double cm = mb * 2.0 * mui / (ri * rb) * r2 * F / (r2 + 0.01 * h2);
+        double S[T_N], o[3];
+        for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] / (rb * rb);
+        tensor_dot(S, gw, o);
+        const double bv[3] = {b->vx[j], b->vy[j], b->vz[j]};
+        for (int d = 0; d < 3; d++) ws[d] += mb * o[d] + cm * (vi[d] - bv[d]);
+      } else if (viscous && morris && wall_shear && b->friction[j]) {
         /* the wall moves at the Adami no-slip velocity and takes mu_i */
         double cm = mb * 2.0 * mui / (ri * rb) * r2 * F / (r2 + 0.01 * h2);
         acc[0] += cm * (vi[0] - b->vx[j]);
@@ -476,13 +530,16 @@ void sph_fluid_rates(lsph_sim *s) {
         double S[T_N], o[3];
         double irb2 = 1.0 / (rb * rb);
         for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] * irb2;
-        if (plastic)
-          for (int tt = 0; tt < T_N; tt++) S[tt] = 2.0 * b->tau[tt][j] * irb2;
         tensor_dot(S, gw, o);
         acc[0] += mb * o[0];
         acc[1] += mb * o[1];
         acc[2] += mb * o[2];
       }
+    }
+    if (plastic) {
+      double nb[3];
+      coulomb_bound(s->mat[f->mat[i]].tan_phi_basal, wp, wn, ws, acc, nb, &f->wall_r[i]);
+      for (int d = 0; d < 3; d++) f->wall_n[d][i] = nb[d];
     }
     f->ax[i] = acc[0];
     f->ay[i] = acc[1];

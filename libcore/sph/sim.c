@@ -20,6 +20,7 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   c->poisson_ratio = 0.3;
   c->shear_modulus = 0.0;
   c->basal_friction_deg = -1.0;
+  c->ep_damping = 0.1;
   c->cfl = 0.25;
   c->viscous_factor = 0.125;
   c->force_factor = 0.25;
@@ -53,7 +54,8 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
 #define PLASTIC_ARRAYS(f)                                                                 \
   {&f->sig[0], &f->sig[1], &f->sig[2], &f->sig[3], &f->sig[4], &f->sig[5],                \
    &f->sig0[0], &f->sig0[1], &f->sig0[2], &f->sig0[3], &f->sig0[4], &f->sig0[5],          \
-   &f->dsig[0], &f->dsig[1], &f->dsig[2], &f->dsig[3], &f->dsig[4], &f->dsig[5]}
+   &f->dsig[0], &f->dsig[1], &f->dsig[2], &f->dsig[3], &f->dsig[4], &f->dsig[5],          \
+   &f->wall_n[0], &f->wall_n[1], &f->wall_n[2], &f->wall_r}
 
 static void fluid_free(sph_fluid_state *f) {
   double **d[] = FLUID_ARRAYS(f), **dp[] = PLASTIC_ARRAYS(f);
@@ -291,6 +293,9 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     s->mat[q].shear_modulus = !plastic               ? 0.0
                               : c->shear_modulus > 0 ? c->shear_modulus
                                                      : 1.5 * (1.0 - 2.0 * nu) / (1.0 + nu) * K;
+    /* the damping viscosity: Morris's form with nu_d = a h c0 / 8, the
+     * shear viscosity Monaghan's artificial viscosity of alpha = a has */
+    s->mat[q].mu_damping = plastic ? c->ep_damping * s->mat[q].rho0 * s->k.h * s->c0 / 8.0 : 0.0;
     double pt = s->mat[q].p_tension;
     s->mat[q].rho_tension = plastic && isfinite(pt) ? sph_eos_density(pt, s->mat[q].rho0, s->c0) : 0.0;
   }

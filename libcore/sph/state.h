@@ -22,6 +22,7 @@ typedef struct sph_material_row {
    * angle; the density of the cut-off */
   double shear_modulus, p_tension, tan_phi_basal;
   double rho_tension; /* the density of p_tension by the EOS (0: none) */
+  double mu_damping;  /* Pa s, the damping viscosity (plasticity.h) */
 } sph_material_row;
 
 typedef struct sph_fluid_state {
@@ -49,6 +50,9 @@ typedef struct sph_fluid_state {
    * Pa), its value at the start of the step, and its rate (Pa/s, derived
    * per evaluation; with pec the lagged rate of the last mid-point) */
   double *sig[T_N], *sig0[T_N], *dsig[T_N];
+  /* its friction boundary per evaluation (forces.c): the particle's wall
+   * normal and the scale of the tangential wall-stress force */
+  double *wall_n[3], *wall_r;
 } sph_fluid_state;
 
 typedef struct sph_boundary_state {

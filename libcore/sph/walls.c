@@ -67,45 +67,6 @@ void sph_wall_extrapolate(lsph_sim *s) {
   }
 }
 
-/* The Coulomb friction boundary of the elasto-plastic model: the shear
- * traction that the extrapolated stress tau_b puts on the wall's plane
- * (normal n), t = tau_b n - (n.tau_b n) n, is bounded by
- *   |t| <= sigma_n tan(phi_b),  sigma_n = p_b - n.tau_b n (compression),
- * with tan(phi_b) kernel-weighted over the fluid neighbours' materials
- * (phi_b: the basal friction angle, the material's phi unless given), and
- * no cohesion: the mass is not glued to the terrain. Beyond the bound the
- * tangential part of tau_b is scaled down: tau_b -= (1 - bound/|t|)
- * (t n^T + n t^T), which changes the shear traction alone. */
-static void coulomb_limit(const lsph_sim *s, size_t q, size_t j, double st[T_N]) {
-  const sph_fluid_state *f = &s->f;
-  const sph_boundary_state *b = &s->b;
-  const sph_pairs *P = &s->pairs;
-  const uint32_t *fi = P->bf_i + q * (size_t)P->slots_bf;
-  const double *fw = P->bf_w + q * (size_t)P->slots_bf;
-  double st_phi = 0;
-  for (int n = 0, nn = P->bf_n[q]; n < nn; n++)
-    st_phi += s->mat[f->mat[fi[n]]].tan_phi_basal * fw[n];
-  const double tphi = st_phi / b->sumw[j];
-  const double n[3] = {b->nx[j], b->ny[j], b->nz[j]};
-  double tn[3];
-  tn[0] = st[T_XX] * n[0] + st[T_XY] * n[1] + st[T_XZ] * n[2];
-  tn[1] = st[T_XY] * n[0] + st[T_YY] * n[1] + st[T_YZ] * n[2];
-  tn[2] = st[T_XZ] * n[0] + st[T_YZ] * n[1] + st[T_ZZ] * n[2];
-  const double nn = tn[0] * n[0] + tn[1] * n[1] + tn[2] * n[2];
-  const double t[3] = {tn[0] - nn * n[0], tn[1] - nn * n[1], tn[2] - nn * n[2]};
-  const double tm = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-  double sn = b->p[j] - nn;
-  double bound = (sn > 0.0 ? sn : 0.0) * tphi;
-  if (!(tm > bound)) return;
-  const double r = 1.0 - bound / tm;
-  st[T_XX] -= r * 2.0 * t[0] * n[0];
-  st[T_YY] -= r * 2.0 * t[1] * n[1];
-  st[T_ZZ] -= r * 2.0 * t[2] * n[2];
-  st[T_XY] -= r * (t[0] * n[1] + n[0] * t[1]);
-  st[T_XZ] -= r * (t[0] * n[2] + n[0] * t[2]);
-  st[T_YZ] -= r * (t[1] * n[2] + n[1] * t[2]);
-}
-
 void sph_wall_stress(lsph_sim *s) {
   const sph_fluid_state *f = &s->f;
   sph_boundary_state *b = &s->b;
@@ -126,7 +87,6 @@ void sph_wall_stress(lsph_sim *s) {
         for (int tt = 0; tt < T_N; tt++) st[tt] += f->tau[tt][i] * w;
       }
       for (int tt = 0; tt < T_N; tt++) st[tt] /= b->sumw[j];
-      if (s->plastic) coulomb_limit(s, q, j, st);
     }
     for (int tt = 0; tt < T_N; tt++) b->tau[tt][j] = st[tt];
   }
@@ -174,11 +134,19 @@ void sph_wall_obstacle_force(lsph_sim *s, double out[3]) {
           double S[T_N];
           for (int tt = 0; tt < T_N; tt++)
             S[tt] = f->tau[tt][i] / (ri * ri) + b->tau[tt][j] / (rb * rb);
-          if (s->plastic) /* as forces.c takes it */
-            for (int tt = 0; tt < T_N; tt++) S[tt] = 2.0 * b->tau[tt][j] / (rb * rb);
           double o[3] = {S[T_XX] * gw[0] + S[T_XY] * gw[1] + S[T_XZ] * gw[2],
                          S[T_XY] * gw[0] + S[T_YY] * gw[1] + S[T_YZ] * gw[2],
                          S[T_XZ] * gw[0] + S[T_YZ] * gw[1] + S[T_ZZ] * gw[2]};
+          if (s->plastic) {
+            /* its damping viscosity, and the Coulomb bound the fluid
+             * particle took (forces.c) */
+            double cm = 2.0 * f->mu[i] / (ri * rb) * r2 * F / (r2 + 0.01 * h2);
+            const double bv[3] = {b->vx[j], b->vy[j], b->vz[j]};
+            for (int d = 0; d < 3; d++) o[d] += cm * (vi[d] - bv[d]);
+            const double n[3] = {f->wall_n[0][i], f->wall_n[1][i], f->wall_n[2][i]};
+            double on = o[0] * n[0] + o[1] * n[1] + o[2] * n[2];
+            for (int d = 0; d < 3; d++) o[d] = on * n[d] + f->wall_r[i] * (o[d] - on * n[d]);
+          }
           for (int d = 0; d < 3; d++) fo[d] -= mi * mb * o[d];
         }
         for (int d = 0; d < 3; d++) out[d] += fo[d];
