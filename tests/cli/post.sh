@@ -104,7 +104,32 @@ expect_rc 0 "a terrain-less scene is reported" "$POST" "$T/dbrun.h5" --series "$
 grep -q "^runout_m	nan" "$T/out" || bad "run-out is nan without terrain"
 awk -F'\t' '$1 == "front_travel_m" && $2 > 0.1 { ok = 1 } END { exit !ok }' "$T/out" ||
   bad "front travel of the dam break reported: $(grep front_travel "$T/out")"
-awk -F'\t' '$1 == "mass_balance" && $2 == 0 { ok = 1 } END { exit !ok }' "$T/out" || bad "mass balance 0"
+# the masses and volumes post reports, against values from outside post: the
+# mass from the scene's geometry (a 0.2 m x 0.4 m column at dp = 0.02 m:
+# 10 x 20 particles of rho0 dp^2, rho0 the file's material density), the
+# state's volume from the run file's particles (sum of m/rho over
+# /run/final, h5py), and it within 1% of the column's 0.08 m^2 (the solver's
+# c0 = 10 x the top speed keeps |rho/rho0 - 1| near Ma^2 = 1%); post prints
+# 10 digits, so to 1e-9
+val() { awk -F'\t' -v k="$1" '$1 == k { print $2 }' "$T/out"; }
+mi=$(val mass_initial_kg_m) mf=$(val mass_final_kg_m) vs=$(val state_volume_m2)
+vh=$(/usr/bin/python3 -c '
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r") as f:
+    g = f["/run/final"]
+    print("%.17g %.17g" % (np.sum(g["mass"][:] / g["density"][:]), f["/materials/density"][0]))' \
+  "$T/dbrun.h5") || bad "the run file's particles read with h5py"
+read -r vh rho0 <<<"$vh"
+for k in "initial:$mi" "final:$mf"; do
+  awk -v m="${k#*:}" -v r="$rho0" 'BEGIN { w = 10 * 20 * r * 0.02 ^ 2;
+    exit !(r > 0 && (m - w) ^ 2 < (1e-9 * w) ^ 2) }' &&
+    ok "${k%%:*} mass ${k#*:} kg/m = 200 x $rho0 kg/m^3 x (0.02 m)^2" ||
+    bad "${k%%:*} mass ${k#*:} kg/m, the scene holds 200 x $rho0 kg/m^3 x (0.02 m)^2"
+done
+awk -v v="$vs" -v w="$vh" 'BEGIN { exit !(w > 0 && (v - w) ^ 2 < (1e-9 * w) ^ 2 &&
+  (v - 0.08) ^ 2 < (0.01 * 0.08) ^ 2) }' &&
+  ok "state volume $vs m^2 = sum m/rho of /run/final ($vh), within 1% of 0.08" ||
+  bad "state volume $vs m^2, sum m/rho of /run/final $vh (and 0.08 within 1%)"
 [ "$(head -1 "$T/db.tsv" | cut -f1)" = "# time_s" ] && [ "$(wc -l <"$T/db.tsv")" -gt 10 ] ||
   bad "series table written"
 expect_rc 1 "rasters refused without terrain" "$POST" "$T/dbrun.h5" --rasters "$T/dbr"

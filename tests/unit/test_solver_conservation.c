@@ -1,7 +1,9 @@
-/* Conservation: a free cloud without gravity or walls, given a random
- * velocity field, in 2D and 3D with each rheology and both forms of the
- * viscous force: the total mass is exact and the linear momentum stays at
- * its initial value to round-off. */
+/* Conservation: a free cloud without walls, given a random velocity field,
+ * in 2D and 3D with each rheology and both forms of the viscous force: the
+ * total mass is that of the lattice the test counts itself (rho0 dp^d per
+ * particle, 12 x 10 or 12 x 8 x 10 of them), and the change of the linear
+ * momentum equals the impulse of the only external force, gravity (M g t,
+ * zero without gravity), to round-off: the pair forces cancel. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -14,7 +16,7 @@ static double rnd(unsigned *s) {
   return ((*s >> 8) & 0xffffff) / (double)0x1000000 - 0.5;
 }
 
-static void run(int dim, int rheology, int kernel, int viscous_form) {
+static void run(int dim, int rheology, int kernel, int viscous_form, double gravity) {
   const double dp = 0.05, rho0 = 1000;
   lsph_error e = {0};
   lsph_fluid f = {0};
@@ -34,7 +36,7 @@ static void run(int dim, int rheology, int kernel, int viscous_form) {
   }
   lsph_solver_controls c;
   lsph_solver_defaults(&c);
-  c.gravity = 0;
+  c.gravity = gravity;
   c.c0 = 20;
   c.rheology = rheology;
   c.kernel = kernel;
@@ -51,22 +53,31 @@ static void run(int dim, int rheology, int kernel, int viscous_form) {
          "-> (%g %g %g)\n",
          dim, rheology, kernel, viscous_form, b.steps, b.time, a.momentum[0], a.momentum[1], a.momentum[2],
          b.momentum[0], b.momentum[1], b.momentum[2]);
-  CHECK(b.mass == a.mass, "mass %.17g vs %.17g", b.mass, a.mass);
+  /* the lattice: 0.6 / dp x 0.4 / dp (3D) x 0.5 / dp particles */
+  double count = 12.0 * 10.0 * (dim == 3 ? 8.0 : 1.0);
+  double mass = count * rho0 * (dim == 3 ? dp * dp * dp : dp * dp);
+  CHECK(fabs(b.mass - mass) <= 1e-13 * mass, "mass %.17g vs %g x rho0 dp^%d = %.17g", b.mass,
+        count, dim, mass);
+  /* gravity acts along -z: impulse -M g t */
+  double impulse[3] = {0, 0, -mass * gravity * b.time};
   for (int d = 0; d < 3; d++)
-    CHECK(fabs(b.momentum[d] - a.momentum[d]) < 1e-12 * pscale * b.steps,
-          "momentum %d: %.17g vs %.17g", d, b.momentum[d], a.momentum[d]);
-  CHECK(b.kinetic_energy < a.kinetic_energy, "viscous cloud loses energy");
+    CHECK(fabs(b.momentum[d] - a.momentum[d] - impulse[d]) < 1e-12 * pscale * b.steps,
+          "momentum %d: %.17g -> %.17g, change %.17g, gravity's impulse %.17g", d, a.momentum[d],
+          b.momentum[d], b.momentum[d] - a.momentum[d], impulse[d]);
+  if (gravity == 0) CHECK(b.kinetic_energy < a.kinetic_energy, "viscous cloud loses energy");
   lsph_sim_free(s);
   lsph_fluid_free(&f);
   lsph_materials_free(&mat);
 }
 
 int main(void) {
-  run(2, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC, LSPH_VISCOUS_STRESS);
-  run(2, LSPH_RHEO_NEWTONIAN, LSPH_KERNEL_WENDLAND, LSPH_VISCOUS_STRESS);
-  run(3, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC, LSPH_VISCOUS_STRESS);
-  run(3, LSPH_RHEO_BINGHAM, LSPH_KERNEL_WENDLAND, LSPH_VISCOUS_STRESS);
-  run(2, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC, LSPH_VISCOUS_MORRIS);
-  run(3, LSPH_RHEO_NEWTONIAN, LSPH_KERNEL_WENDLAND, LSPH_VISCOUS_MORRIS);
+  run(2, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC, LSPH_VISCOUS_STRESS, 0);
+  run(2, LSPH_RHEO_NEWTONIAN, LSPH_KERNEL_WENDLAND, LSPH_VISCOUS_STRESS, 0);
+  run(3, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC, LSPH_VISCOUS_STRESS, 0);
+  run(3, LSPH_RHEO_BINGHAM, LSPH_KERNEL_WENDLAND, LSPH_VISCOUS_STRESS, 0);
+  run(2, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC, LSPH_VISCOUS_MORRIS, 0);
+  run(3, LSPH_RHEO_NEWTONIAN, LSPH_KERNEL_WENDLAND, LSPH_VISCOUS_MORRIS, 0);
+  run(2, LSPH_RHEO_CROSS, LSPH_KERNEL_CUBIC, LSPH_VISCOUS_STRESS, 9.81);
+  run(3, LSPH_RHEO_CROSS, LSPH_KERNEL_WENDLAND, LSPH_VISCOUS_STRESS, 9.81);
   return test_summary("solver_conservation");
 }
