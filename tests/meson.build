@@ -48,6 +48,7 @@ cli_tests = {
   'seed': 'cli/seed.sh',
   'post': 'cli/post.sh',
   'run': 'cli/run.sh',
+  'resume_bits': 'cli/resume_bits.sh',
   'run_target': 'cli/run_target.sh',
   'run_rest': 'cli/run_rest.sh',
   'cli_case': 'cli/case.sh',

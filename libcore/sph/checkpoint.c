@@ -60,6 +60,10 @@ int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file
     if ((rc = lsph_file_set_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
       return rc;
   }
+  /* the lists' and the rest economy's state (pairs.c, rest.c) */
+  if ((rc = sph_pairs_checkpoint_write(s, f, CK "/lists", e)) ||
+      (rc = sph_rest_checkpoint_write(s, f, CK "/rest", e)))
+    return rc;
   double t = s->time;
   double v[4] = {r->next_snapshot, r->next_series, r->peak_ke, r->below_since};
   if ((rc = lsph_file_set_attr_f64(f, CK, "time", 1, &t, e)) ||
@@ -149,5 +153,6 @@ int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_err
       return rc;
     s->lagged = 1;
   }
-  return LSPH_OK;
+  if ((rc = sph_rest_checkpoint_read(s, f, CK "/rest", e))) return rc;
+  return sph_pairs_checkpoint_read(s, f, CK "/lists", e);
 }

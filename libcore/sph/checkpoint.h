@@ -15,5 +15,10 @@ typedef struct sph_run_counters {
 int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *rc, lsph_file *f,
                          lsph_error *e);
 int sph_checkpoint_read(lsph_sim *s, sph_run_counters *rc, lsph_file *f, lsph_error *e);
+/* rest.c: the rest economy's part (GROUP), written when it is on; read only
+ * when the resumed run has it on, else every particle starts free */
+int sph_rest_checkpoint_write(const lsph_sim *s, lsph_file *f, const char *group,
+                              lsph_error *e);
+int sph_rest_checkpoint_read(lsph_sim *s, lsph_file *f, const char *group, lsph_error *e);
 
 #endif

@@ -1,9 +1,11 @@
 #include "pairs.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "lsph/pipefile.h"
 #include "state.h"
 
 static int grow(void **p, size_t n, size_t size) {
@@ -240,6 +242,60 @@ int sph_pairs_update(lsph_sim *s, lsph_error *e) {
   }
   boundary_kernel_values(s);
   return LSPH_OK;
+}
+
+int sph_pairs_checkpoint_write(const lsph_sim *s, lsph_file *f, const char *group,
+                               lsph_error *e) {
+  const sph_pairs *p = &s->pairs;
+  if (!p->valid || p->nf != s->f.n) return LSPH_OK;
+  int rc = lsph_file_make_group(f, group, e);
+  if (rc) return rc;
+  const double *c[3] = {p->x_ref, p->y_ref, p->z_ref};
+  const char *names[3] = {"x", "y", "z"};
+  size_t d1[1] = {p->nf};
+  for (int k = 0; k < 3; k++) {
+    char path[128];
+    snprintf(path, sizeof path, "%s/%s", group, names[k]);
+    if ((rc = lsph_file_write_array(f, path, LSPH_F64, 1, d1, c[k], "m",
+                                    "fluid positions (working order) at the last build of "
+                                    "the neighbour lists", e)))
+      return rc;
+  }
+  return LSPH_OK;
+}
+
+int sph_pairs_checkpoint_read(lsph_sim *s, lsph_file *f, const char *group, lsph_error *e) {
+  if (!lsph_file_has(f, group)) return LSPH_OK; /* an older file: built from the state */
+  const char *names[3] = {"x", "y", "z"};
+  double *c[3] = {NULL, NULL, NULL};
+  int rc = LSPH_OK;
+  for (int k = 0; k < 3 && !rc; k++) {
+    char path[128];
+    snprintf(path, sizeof path, "%s/%s", group, names[k]);
+    size_t dims[2];
+    void *buf = NULL;
+    rc = lsph_file_read_array(f, path, LSPH_F64, 1, dims, &buf, e);
+    if (rc) break;
+    c[k] = buf;
+    if (dims[0] != s->f.n) {
+      rc = lsph_fail(e, LSPH_EDATA, "%s: %s has %zu particles, /fluid %zu", lsph_file_name(f),
+                     path, dims[0], s->f.n);
+      break;
+    }
+    for (size_t i = 0; i < s->f.n && !rc; i++)
+      if (!isfinite(c[k][i]))
+        rc = lsph_fail(e, LSPH_EDATA, "%s: %s has a non-finite value", lsph_file_name(f), path);
+  }
+  if (!rc) {
+    /* build from those positions, as the uninterrupted run did */
+    sph_fluid_state *fl = &s->f;
+    double *x = fl->x, *y = fl->y, *z = fl->z;
+    fl->x = c[0], fl->y = c[1], fl->z = c[2];
+    rc = build(s, e);
+    fl->x = x, fl->y = y, fl->z = z;
+  }
+  for (int k = 0; k < 3; k++) free(c[k]);
+  return rc;
 }
 
 void sph_pairs_free(sph_pairs *p) {

@@ -11,9 +11,13 @@
  * gets W = 0 and F = 0 and adds exactly nothing to any sum.
  *
  * Each list is sorted by neighbour index, the order the sums are taken in,
- * so a sum depends neither on the thread count nor on when the lists were
- * built (a resumed run rebuilds them at once and still repeats the
- * uninterrupted one bit for bit).
+ * so a sum depends not on the thread count. It does depend on when the
+ * lists were built, in its last bits: the SIMD loops add a list's entries in
+ * lanes (entry k in lane k mod 8), and the pairs of the skin, which add
+ * exact zeros, shift the entries after them from lane to lane. A checkpoint
+ * therefore keeps the positions of the last build, and a resumed run builds
+ * its lists from them: the lists the uninterrupted run holds, so that it
+ * repeats that run bit for bit.
  *
  * Storage is a fixed number of slots per particle (grown, and the build
  * redone, when a particle has more neighbours than slots). The lists of a
@@ -88,5 +92,13 @@ SPH_PREFETCH_INLINE void sph_pairs_prefetch(const void *row, size_t bytes, const
  * listed pair from the current positions. */
 int sph_pairs_update(struct lsph_sim *s, lsph_error *e);
 void sph_pairs_free(sph_pairs *p);
+/* A checkpoint's part (GROUP): the fluid positions at the last build (none
+ * while the lists are not valid); read, the lists built from them (a file
+ * without GROUP: nothing, the next update builds from the state). */
+struct lsph_file;
+int sph_pairs_checkpoint_write(const struct lsph_sim *s, struct lsph_file *f, const char *group,
+                               lsph_error *e);
+int sph_pairs_checkpoint_read(struct lsph_sim *s, struct lsph_file *f, const char *group,
+                              lsph_error *e);
 
 #endif

@@ -18,8 +18,17 @@
  *    to slide, is computed in full.
  *
  * What is left out is the creep below V of a still neighbourhood: at most
- * V times the time held. The counters and marks are not part of a
- * checkpoint; a resumed run starts with every particle free. */
+ * V times the time held. The counters and marks are part of a checkpoint,
+ * with the values a held particle keeps for its neighbours, so that a run
+ * resumed with the same V repeats the uninterrupted one bit for bit; one
+ * resumed without V (or from a file without them) starts with every
+ * particle free. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "checkpoint.h"
 #include "state.h"
 
 void sph_rest_update(lsph_sim *s) {
@@ -53,4 +62,95 @@ void sph_rest_update(lsph_sim *s) {
     frozen += f->frozen[i];
   }
   s->frozen = frozen;
+}
+
+/* The columns a checkpoint keeps for the rest economy: the still time, and
+ * what a held particle's neighbours read of it from its last evaluation. */
+enum { REST_HELD = 5 + 3 + 2 * T_N };
+static void rest_columns(const lsph_sim *s, double *c[REST_HELD], char names[REST_HELD][16]) {
+  const sph_fluid_state *f = &s->f;
+  static const char *t[T_N] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  int k = 0;
+  c[k] = f->still, snprintf(names[k++], 16, "still");
+  c[k] = f->mu, snprintf(names[k++], 16, "mu");
+  c[k] = f->gdot, snprintf(names[k++], 16, "gdot");
+  c[k] = f->near2, snprintf(names[k++], 16, "near2");
+  c[k] = f->wall_gap, snprintf(names[k++], 16, "wall_gap");
+  for (int a = 0; a < 3; a++) c[k] = f->grho[a], snprintf(names[k++], 16, "grho_%c", "xyz"[a]);
+  for (int a = 0; a < T_N; a++) c[k] = f->tau[a], snprintf(names[k++], 16, "tau_%s", t[a]);
+  for (int a = 0; a < T_N; a++)
+    c[k] = f->tau_rho2[a], snprintf(names[k++], 16, "tau_rho2_%s", t[a]);
+}
+
+int sph_rest_checkpoint_write(const lsph_sim *s, lsph_file *f, const char *group,
+                              lsph_error *e) {
+  if (!(s->c.freeze_speed > 0)) return LSPH_OK;
+  int rc = lsph_file_make_group(f, group, e);
+  if (rc) return rc;
+  size_t d1[1] = {s->f.n};
+  char path[128];
+  snprintf(path, sizeof path, "%s/frozen", group);
+  if ((rc = lsph_file_write_array(f, path, LSPH_U8, 1, d1, s->f.frozen, "1",
+                                  "held at rest (working order)", e)))
+    return rc;
+  double *c[REST_HELD];
+  char names[REST_HELD][16];
+  rest_columns(s, c, names);
+  for (int k = 0; k < REST_HELD; k++) {
+    snprintf(path, sizeof path, "%s/%s", group, names[k]);
+    if ((rc = lsph_file_write_array(f, path, LSPH_F64, 1, d1, c[k], "",
+                                    k ? "the value a held particle keeps (working order)"
+                                      : "still time, s (working order)", e)))
+      return rc;
+  }
+  /* the counts of the rest_skipped_share, less an evaluation of the
+   * current state (pc, for the series) that a resumed run does again */
+  const int again = s->evaluated && !s->lagged;
+  double ev[2] = {s->evals_total - (again ? (double)s->f.n : 0.0),
+                  s->evals_skipped - (again ? (double)s->frozen : 0.0)};
+  return lsph_file_set_attr_f64(f, group, "evaluations", 2, ev, e);
+}
+
+int sph_rest_checkpoint_read(lsph_sim *s, lsph_file *f, const char *group, lsph_error *e) {
+  sph_fluid_state *fl = &s->f;
+  const size_t n = fl->n;
+  memset(fl->frozen, 0, n);
+  memset(fl->still, 0, n * sizeof *fl->still);
+  s->frozen = 0;
+  if (!(s->c.freeze_speed > 0) || !lsph_file_has(f, group)) return LSPH_OK;
+  char path[128];
+  size_t dims[2];
+  void *buf = NULL;
+  snprintf(path, sizeof path, "%s/frozen", group);
+  int rc = lsph_file_read_array(f, path, LSPH_U8, 1, dims, &buf, e);
+  if (rc) return rc;
+  if (dims[0] != n) {
+    free(buf);
+    return lsph_fail(e, LSPH_EDATA, "%s: %s has %zu particles, /fluid %zu", lsph_file_name(f),
+                     path, dims[0], n);
+  }
+  const uint8_t *fz = buf;
+  size_t frozen = 0;
+  for (size_t i = 0; i < n; i++) frozen += (fl->frozen[i] = fz[i] != 0);
+  free(buf);
+  double *c[REST_HELD];
+  char names[REST_HELD][16];
+  rest_columns(s, c, names);
+  for (int k = 0; k < REST_HELD; k++) {
+    snprintf(path, sizeof path, "%s/%s", group, names[k]);
+    if ((rc = lsph_file_read_array(f, path, LSPH_F64, 1, dims, &buf, e))) return rc;
+    if (dims[0] != n) {
+      free(buf);
+      return lsph_fail(e, LSPH_EDATA, "%s: %s has %zu particles, /fluid %zu",
+                       lsph_file_name(f), path, dims[0], n);
+    }
+    memcpy(c[k], buf, n * sizeof(double));
+    free(buf);
+  }
+  s->frozen = frozen;
+  double ev[2];
+  if ((rc = lsph_file_get_attr_f64(f, group, "evaluations", 2, ev, e))) return rc;
+  s->evals_total = ev[0];
+  s->evals_skipped = ev[1];
+  return LSPH_OK;
 }
