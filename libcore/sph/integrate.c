@@ -120,10 +120,19 @@ void sph_reorder(lsph_sim *s) {
   /* the rates and what the guards read, which a lagged step keeps */
   PERMUTE_D(ax); PERMUTE_D(ay); PERMUTE_D(az); PERMUTE_D(drho);
   PERMUTE_D(p); PERMUTE_D(mu); PERMUTE_D(wall_gap); PERMUTE_D(near2);
-  if (s->plastic) /* the stress of the state, and its lagged rate */
+  /* what a particle held at rest keeps for its neighbours (rest.c) */
+  PERMUTE_D(gdot);
+  for (int a = 0; a < 3; a++) PERMUTE_D(grho[a]);
+  for (int t = 0; t < T_N; t++) {
+    PERMUTE_D(tau[t]); PERMUTE_D(tau_rho2[t]);
+  }
+  if (s->plastic) { /* the stress of the state, its lagged rate, its wall bound */
     for (int t = 0; t < T_N; t++) {
       PERMUTE_D(sig[t]); PERMUTE_D(sig0[t]); PERMUTE_D(dsig[t]);
     }
+    for (int a = 0; a < 3; a++) PERMUTE_D(wall_n[a]);
+    PERMUTE_D(wall_r);
+  }
 #undef PERMUTE_D
   int64_t *ti = (int64_t *)tmp;
   for (size_t k = 0; k < n; k++) ti[k] = f->id[ord[k]];
