@@ -21,6 +21,7 @@ unit_tests = {
   'solver_hydrostatic': 'unit/test_solver_hydrostatic.c',
   'solver_dambreak': 'unit/test_solver_dambreak.c',
   'solver_incline': 'unit/test_solver_incline.c',
+  'solver_plastic': 'unit/test_solver_plastic.c',
   'solver_threads': 'unit/test_solver_threads.c',
   'solver_obstacle': 'unit/test_solver_obstacle.c',
   'solver_series': 'unit/test_solver_series.c',

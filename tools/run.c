@@ -69,6 +69,8 @@ static void help(void) {
       "  --shear-modulus PA   elastoplastic: the shear modulus G instead (Pa)\n"
       "  --basal-friction-angle DEG  elastoplastic: friction angle of the Coulomb\n"
       "                       friction boundary, in [0, 90) (the material's)\n"
+      "  --ep-damping A       elastoplastic: the damping viscosity nu = A h c0 / 8, in\n"
+      "                       [0, 4] (1): a mass at rest settles instead of ringing\n"
       "  --mu0-ratio R        Cross model mu0 / mu_B (1000)\n"
       "  --shear-floor G      1/s, shear-rate floor of plain Bingham (1e-9)\n"
       "  --free-slip          every boundary free slip (no wall shear)\n"
@@ -182,7 +184,7 @@ enum {
   O_TIME = 256, O_REST, O_REST_FRAC, O_REST_TIME, O_MAX_TIME, O_SNAP, O_SERIES, O_CKPT,
   O_CKPT_EVERY, O_RESUME, O_DRY, O_KERNEL, O_INTEG, O_HF, O_RHEO, O_MU0, O_FLOOR, O_FREE, O_CFL,
   O_VISC, O_FORCE, O_C0, O_C0B, O_HMAX, O_ALPHA, O_BETA, O_DELTA, O_XI, O_GRAV, O_BAND, O_DTFLOOR,
-  O_PAIRING, O_POISSON, O_SHEAR_MOD, O_BASAL, O_VFORM, O_MAX_STEPS, O_TARGET, O_FREEZE, O_HELP, O_VERSION
+  O_PAIRING, O_POISSON, O_SHEAR_MOD, O_BASAL, O_EP_DAMP, O_VFORM, O_MAX_STEPS, O_TARGET, O_FREEZE, O_HELP, O_VERSION
 };
 
 int main(int argc, char **argv) {
@@ -221,6 +223,7 @@ int main(int argc, char **argv) {
       {"poisson-ratio", required_argument, 0, O_POISSON},
       {"shear-modulus", required_argument, 0, O_SHEAR_MOD},
       {"basal-friction-angle", required_argument, 0, O_BASAL},
+      {"ep-damping", required_argument, 0, O_EP_DAMP},
       {"target-error", required_argument, 0, O_TARGET},
       {"help", no_argument, 0, O_HELP}, {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0}};
   int ch;
@@ -274,6 +277,10 @@ int main(int argc, char **argv) {
       case O_SHEAR_MOD: c.shear_modulus = tool_parse_double("--shear-modulus", optarg);
         if (!(c.shear_modulus > 0 && c.shear_modulus <= 1e12))
           tool_usage_error("--shear-modulus: %s Pa is not in (0, 1e12]", optarg);
+        break;
+      case O_EP_DAMP: c.ep_damping = tool_parse_double("--ep-damping", optarg);
+        if (!(c.ep_damping >= 0 && c.ep_damping <= 4))
+          tool_usage_error("--ep-damping: %s is not in [0, 4]", optarg);
         break;
       case O_BASAL: c.basal_friction_deg = tool_parse_double("--basal-friction-angle", optarg);
         if (!(c.basal_friction_deg >= 0 && c.basal_friction_deg < 90))

@@ -256,7 +256,11 @@ void sph_fluid_gradients(lsph_sim *s) {
       double sg[T_N], wh[3] = {0.5 * w[0], 0.5 * w[1], 0.5 * w[2]}, rate[T_N];
       for (int t = 0; t < T_N; t++) sg[t] = f->sig[t][i];
       sph_ep_rate(sg, D, wh, mr->shear_modulus, rate);
-      mu = mr->mu_b + mr->mu_damping;
+      /* the damping viscosity acts below yield only: elastic waves are
+       * damped, a flow at yield keeps its plastic strength alone */
+      double ty = sph_ep_strength(mr->cohesion, mr->tan_phi, f->p[i]);
+      int at_yield = sph_ep_sqrt_j2(sg) >= (1.0 - 1e-9) * ty;
+      mu = mr->mu_b + (at_yield ? 0.0 : mr->mu_damping);
       for (int t = 0; t < T_N; t++) {
         f->dsig[t][i] = rate[t];
         f->tau[t][i] = sg[t];

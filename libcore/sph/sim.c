@@ -20,7 +20,7 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   c->poisson_ratio = 0.3;
   c->shear_modulus = 0.0;
   c->basal_friction_deg = -1.0;
-  c->ep_damping = 0.1;
+  c->ep_damping = 1.0;
   c->cfl = 0.25;
   c->viscous_factor = 0.125;
   c->force_factor = 0.25;

@@ -65,7 +65,7 @@ typedef struct lsph_solver_controls {
   double shear_modulus; /* Pa, G; 0: from poisson_ratio and c0 (the default) */
   double basal_friction_deg; /* degrees, friction angle of the Coulomb friction
                            boundary; < 0: the material's own (the default) */
-  double ep_damping;    /* a of the damping viscosity nu_d = a h c0 / 8 (0.1) */
+  double ep_damping;    /* a of the damping viscosity nu_d = a h c0 / 8 (1) */
   int free_slip;        /* 1: every boundary free slip, whatever the file says */
   double cfl, viscous_factor, force_factor; /* eq 28: 0.25, 0.125, 0.25 */
   double c0;            /* m/s, speed of sound; 0: c0_beta sqrt(g h_max) */
