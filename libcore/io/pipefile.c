@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "lsph/checked.h"
 #include "lsph/material.h"
 #include "lsph/version.h"
 
@@ -58,6 +59,8 @@ void lsph_meta_free(lsph_meta *m) {
 
 const char *lsph_file_name(const lsph_file *f) { return f->name; }
 int64_t lsph_file_hid(const lsph_file *f) { return (int64_t)f->fid; }
+
+static hsize_t image_size(lsph_file *f);
 
 void lsph_file_close(lsph_file *f) {
   if (!f) return;
@@ -137,10 +140,14 @@ static int get_attr_num(lsph_file *f, const char *path, const char *name, hid_t 
   if (a < 0) return e ? e->code : LSPH_EDATA;
   int st = LSPH_OK;
   hid_t space = H5Aget_space(a);
-  hssize_t count = H5Sget_simple_extent_npoints(space);
+  size_t count = 0;
   hid_t t = H5Aget_type(a);
   H5T_class_t cls = H5Tget_class(t);
-  if (count != (hssize_t)n || (cls != H5T_FLOAT && cls != H5T_INTEGER))
+  char what[160];
+  snprintf(what, sizeof what, "the value count of attribute %s of %s", name, path);
+  if ((st = lsph_size_from_i64(H5Sget_simple_extent_npoints(space), n, f->name, what,
+                               &count, e))) {
+  } else if (count != n || (cls != H5T_FLOAT && cls != H5T_INTEGER))
     st = lsph_fail(e, LSPH_EDATA, "%s: attribute %s of %s is not %zu number(s)", f->name,
                    name, path, n);
   else if (H5Aread(a, mtype, v) < 0)
@@ -167,9 +174,17 @@ char *lsph_file_get_attr_str(lsph_file *f, const char *path, const char *name,
   hid_t obj, a = open_attr(f, path, name, &obj, e);
   if (a < 0) return NULL;
   char *out = NULL;
-  hid_t t = H5Aget_type(a);
+  hid_t t = H5Aget_type(a), space = H5Aget_space(a);
+  char what[160];
+  snprintf(what, sizeof what, "the string count of attribute %s of %s", name, path);
+  size_t count = 0, sz = 0;
+  /* H5Aread fills every element: a string attribute must hold exactly one */
   if (H5Tget_class(t) != H5T_STRING) {
     lsph_fail(e, LSPH_EDATA, "%s: attribute %s of %s is not a string", f->name, name, path);
+  } else if (lsph_size_from_i64(H5Sget_simple_extent_npoints(space), 1, f->name, what,
+                                &count, e)) {
+  } else if (count != 1) {
+    lsph_fail(e, LSPH_EDATA, "%s: attribute %s of %s holds no string", f->name, name, path);
   } else if (H5Tis_variable_str(t) > 0) {
     char *vs = NULL;
     hid_t mt = H5Tcopy(H5T_C_S1);
@@ -179,11 +194,9 @@ char *lsph_file_get_attr_str(lsph_file *f, const char *path, const char *name,
       H5free_memory(vs);
     }
     H5Tclose(mt);
-  } else {
-    size_t sz = H5Tget_size(t);
-    hsize_t cap = 0;
-    H5Fget_filesize(f->fid, &cap);
-    out = sz <= cap ? calloc(sz + 1, 1) : NULL;
+  } else if (!lsph_size_from_u64(H5Tget_size(t), image_size(f), f->name,
+                                  "the length of a string attribute", &sz, e)) {
+    out = calloc(sz + 1, 1);
     hid_t mt = H5Tcopy(H5T_C_S1);
     H5Tset_size(mt, sz);
     if (out && H5Aread(a, mt, out) < 0) {
@@ -194,6 +207,7 @@ char *lsph_file_get_attr_str(lsph_file *f, const char *path, const char *name,
   }
   if (!out && e && !e->code)
     lsph_fail(e, LSPH_EDATA, "%s: cannot read attribute %s of %s", f->name, name, path);
+  H5Sclose(space);
   H5Tclose(t);
   H5Aclose(a);
   H5Oclose(obj);
@@ -318,12 +332,14 @@ static int dataset_count(lsph_file *f, hid_t d, const char *path, int r,
   size_t esz = ft >= 0 ? H5Tget_size(ft) : 0;
   if (ft >= 0) H5Tclose(ft);
   if (esz == 0) return lsph_fail(e, LSPH_EDATA, "%s: dataset %s has no valid type", f->name, path);
-  hsize_t c = 1;
-  for (int i = 0; i < r; i++) {
-    if (hd[i] && c > (hsize_t)SIZE_MAX / 8 / esz / hd[i])
-      return lsph_fail(e, LSPH_EDATA, "%s: dataset %s is impossibly large (corrupt file)",
-                       f->name, path);
-    c *= hd[i];
+  size_t c = 1;
+  for (int i = 0; i < r; i++) { /* the product stays within SIZE_MAX / 8 bytes */
+    char what[600];
+    snprintf(what, sizeof what, "dimension %d of dataset %s", i + 1, path);
+    size_t n;
+    int st = lsph_size_from_u64(hd[i], SIZE_MAX / 8 / esz / (c ? c : 1), f->name, what, &n, e);
+    if (st) return st;
+    c *= n;
   }
   if (c) {
     hsize_t stored = H5Dget_storage_size(d), need = c * esz, have = image_size(f);
@@ -333,7 +349,7 @@ static int dataset_count(lsph_file *f, hid_t d, const char *path, int r,
                        "of them (truncated or corrupt)",
                        f->name, path, (unsigned long long)c);
   }
-  *count = (size_t)c;
+  *count = c;
   return LSPH_OK;
 }
 
@@ -392,8 +408,8 @@ int lsph_file_read_array(lsph_file *f, const char *path, enum lsph_type t, int r
   } else {
     H5Sget_simple_extent_dims(space, hd, NULL);
     size_t count = 0;
-    for (int i = 0; i < rank; i++) dims[i] = (size_t)hd[i];
     st = dataset_count(f, d, path, rank, hd, &count, e);
+    for (int i = 0; !st && i < rank; i++) dims[i] = (size_t)hd[i]; /* each checked */
     if (!st) *data = malloc((count ? count : 1) * type_size(t));
     if (st) {
     } else if (!*data)
@@ -511,6 +527,24 @@ static int check_format(lsph_file *f, lsph_error *e) {
   return LSPH_OK;
 }
 
+/* Refuse an image whose version 0 or 1 superblock names a driver info block.
+ * lsph and every single-file HDF5 writer leave it undefined; opened for
+ * writing, HDF5 rewrites that block at close, and at a corrupt address the
+ * write fails, H5Fclose leaves the file open and HDF5's exit handler then
+ * crashes on it. (Superblocks 2 and 3 have no such block.) */
+static int check_superblock(const unsigned char *buf, size_t len, const char *name,
+                            lsph_error *e) {
+  if (len < 16 || buf[8] > 1) return LSPH_OK; /* HDF5 judges the rest */
+  size_t o = buf[13], at = (buf[8] == 0 ? 24 : 28) + 3 * o; /* base, ext, EOF, driver */
+  if (o != 2 && o != 4 && o != 8) return LSPH_OK;
+  if (at + o > len) return lsph_fail(e, LSPH_EDATA, "%s: truncated or corrupt HDF5 file", name);
+  for (size_t i = 0; i < o; i++)
+    if (buf[at + i] != 0xff)
+      return lsph_fail(e, LSPH_EDATA, "%s: corrupt HDF5 superblock (a driver info block: "
+                       "not a single-file HDF5 image)", name);
+  return LSPH_OK;
+}
+
 int lsph_file_load(const char *path, lsph_file **out, lsph_error *e) {
   quiet_hdf5();
   *out = NULL;
@@ -526,6 +560,10 @@ int lsph_file_load(const char *path, lsph_file **out, lsph_error *e) {
   if (len < 8 || memcmp(buf, hdf5_signature, 8) != 0) {
     free(buf);
     return lsph_fail(e, LSPH_EDATA, "%s: not an HDF5 file", name);
+  }
+  if ((st = check_superblock(buf, len, name, e))) {
+    free(buf);
+    return st;
   }
   char mname[64];
   memory_name(mname, sizeof mname);

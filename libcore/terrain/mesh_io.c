@@ -2,6 +2,8 @@
  * welding, the closed-manifold check and the divergence-theorem volume. */
 #include "lsph/mesh_io.h"
 
+#include "lsph/checked.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -305,7 +307,15 @@ typedef struct ply_element {
   char prop[PLY_MAX_PROPS][32];
 } ply_element;
 
-static int read_ply(const char *path, const char *s, mesh_builder *b, lsph_error *e) {
+/* A count from a PLY file (elements, list lengths): every element row or
+ * list entry takes at least one byte, so no count exceeds the file's size. */
+static int ply_count(double v, size_t len, const char *path, const char *what,
+                     size_t *n, lsph_error *e) {
+  return lsph_size_from_f64(v, len, path, what, n, e);
+}
+
+static int read_ply(const char *path, const char *s, size_t slen, mesh_builder *b,
+                    lsph_error *e) {
   ply_element el[PLY_MAX_ELEMENTS];
   int nel = 0, ascii = 0;
   const char *p = s;
@@ -339,9 +349,10 @@ static int read_ply(const char *path, const char *s, mesh_builder *b, lsph_error
       snprintf(x->name, sizeof x->name, "%.*s", (int)len, nm);
       const char *c = line_token(&q, &len);
       double cnt;
-      if (!c || parse_num(c, len, &cnt) || cnt < 0)
+      if (!c || parse_num(c, len, &cnt))
         return lsph_fail(e, LSPH_EDATA, "%s: bad PLY element count", path);
-      x->count = (size_t)cnt;
+      int st = ply_count(cnt, slen, path, "PLY element count", &x->count, e);
+      if (st) return st;
     } else if (tok_is(t, len, "property")) {
       if (!nel) return lsph_fail(e, LSPH_EDATA, "%s: PLY property before any element", path);
       ply_element *x = &el[nel - 1];
@@ -396,21 +407,21 @@ static int read_ply(const char *path, const char *s, mesh_builder *b, lsph_error
           if (j == pz) c[2] = v;
           continue;
         }
-        if (v < 0 || v != floor(v))
-          return lsph_fail(e, LSPH_EDATA, "%s: PLY %s %zu: bad list length", path,
-                           x->name, r);
-        size_t cnt = (size_t)v;
+        size_t cnt;
+        int st = ply_count(v, slen, path, "PLY list length", &cnt, e);
+        if (st) return st;
         for (size_t i = 0; i < cnt; i++) {
           u = any_token(&p, &len);
           if (!u || parse_num(u, len, &v))
             return lsph_fail(e, LSPH_EDATA, "%s: PLY %s %zu: bad list value", path,
                              x->name, r);
           if (j == pf) {
-            if (v < 0 || v != floor(v) || v >= 4294967295.0)
-              return lsph_fail(e, LSPH_EDATA, "%s: PLY face %zu: bad vertex index", path, r);
+            size_t vi;
+            int st = lsph_size_from_f64(v, UINT32_MAX - 1, path, "PLY vertex index", &vi, e);
+            if (st) return st;
             if (n == sizeof idx / sizeof *idx)
               return lsph_fail(e, LSPH_EDATA, "%s: PLY face %zu has too many corners", path, r);
-            idx[n++] = (uint32_t)v;
+            idx[n++] = (uint32_t)vi;
           }
         }
       }
@@ -507,7 +518,7 @@ int lsph_mesh_read(const char *path, lsph_mesh *m, lsph_error *e) {
   memset(&b, 0, sizeof b);
   rc = kind == 1 ? read_obj(path, s, &b, e)
      : kind == 2 ? read_stl(path, s, len, &b, e)
-                 : read_ply(path, s, &b, e);
+                 : read_ply(path, s, len, &b, e);
   free(s);
   if (rc == LSPH_OK && b.m.nt == 0)
     rc = lsph_fail(e, LSPH_EDATA, "%s: mesh has no triangles", path);

@@ -89,4 +89,12 @@ postf "outline and rasters, one failing" 1 "afile" "$G" --rasters r --outline "$
 piped "stdout full" 1 "stdout: write failed" $P \
   '"$TOOLS/lsph-post" "$T/in/run.h5" -q 2>"$T/err" >/dev/full; echo $?'
 
+# the pipeline files kept in tests/data/bad (found by scripts/fuzz.sh)
+for f in "$SRC"/tests/data/bad/*.h5; do
+  [ -e "$f" ] || continue
+  cp "$f" "$I/replay.h5"
+  postf "replay $(basename "$f")" 1 "replay.h5: " "$I/replay.h5"
+  rm -f "$I/replay.h5"
+done
+
 finish

@@ -80,4 +80,12 @@ refused $P "two inputs" 2 "unexpected argument" "$G" "$G" --time 1 -q -o o.h5
 refused $P "output is the input" 2 "would overwrite the input" "$G" --time 0.01 -q -o "$G"
 refused $P "resume missing" 1 "nothere.h5" --resume "$I/nothere.h5" --time 0.01 -q -o o.h5
 
+# the pipeline files kept in tests/data/bad (found by scripts/fuzz.sh)
+for f in "$SRC"/tests/data/bad/*.h5; do
+  [ -e "$f" ] || continue
+  cp "$f" "$I/replay.h5"
+  runf "replay $(basename "$f")" 1 "replay.h5: " "$I/replay.h5"
+  rm -f "$I/replay.h5"
+done
+
 finish
