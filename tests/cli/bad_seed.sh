@@ -211,6 +211,10 @@ for f in "$SRC"/tests/data/bad/*.obj "$SRC"/tests/data/bad/*.stl "$SRC"/tests/da
   refused $P "replay $(basename "$f")" 1 "replay.${f##*.}: " "$B" --mesh "$I/replay.${f##*.}" $MAT -q $OUT
   rm -f "$I/replay.${f##*.}"
 done
+# the message names the problem (an unchecked cast failed later, elsewhere)
+cp "$SRC/tests/data/bad/ply-element-count-1e42.ply" "$I/count.ply"
+refused $P "PLY element count 1.6e42" 1 "count.ply: PLY element count 1.55556e\+42 is not a whole number from 0 to 348" "$B" --mesh "$I/count.ply" $MAT -q $OUT
+rm -f "$I/count.ply"
 for f in "$SRC"/tests/data/bad/*.toml; do
   [ -e "$f" ] || continue
   cp "$f" "$I/replay.toml"
