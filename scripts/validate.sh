@@ -29,7 +29,7 @@ usage() {
   echo "  --report-only no runs: tables and charts again from DIR/results.csv" >&2
 }
 
-all_cases="tank dam-break impact incline column poiseuille bingham film flume"
+all_cases="tank dam-break impact incline column poiseuille bingham film flume yield"
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=out/validation
 cases=()
@@ -284,6 +284,37 @@ for dp in $(spacings 0.05 0.025 0.0125); do
           "$fl_run --kernel $k $fs" "--flume-width 0.5"
       done
     done
+  done
+done
+fi
+
+# 9. Yield that holds (rung 8): the elasto-plastic model (--rheology
+#    elastoplastic) on the cases of 3 and 4, and the Coulomb block.
+#    - The incline of 3 (c = 0, phi = phi_b = 20 degrees), friction and
+#      free slip, dp = 0.025, 0.0125, 0.00625.
+#    - The Coulomb block: a block whose bulk is stronger than its base (c = 5
+#      kPa, phi = 40) on the same plate with the basal friction angle 20:
+#      the rigid Coulomb block's g (sin 30 - cos 30 tan 20) = 1.813 m/s^2
+#      within 5% (the issue's tolerance), the same spacings.
+#    - The column collapse of 4 (phi = 30, c = 0), every aspect ratio at
+#      L0/dp = 8, 16 and 32 (a <= 3 at 32), with the Cross model's rows of 4
+#      beside it.
+ep_run="--rheology elastoplastic"
+if want yield; then
+for dp in $(spacings 0.025 0.0125 0.00625); do
+  run incline 2 "$dp" "elastoplastic/friction" "$inc_case" "--time 0.3 --snapshot-every 0.01 $ep_run" \
+    "$inc_meas"
+  run incline 2 "$dp" "elastoplastic/free-slip" "$inc_case" \
+    "--time 0.3 --snapshot-every 0.01 $ep_run --free-slip" "$inc_meas --free-slip"
+  run incline 2 "$dp" "elastoplastic/coulomb-block" \
+    "--angle 30 --length 0.5 --height 0.2 --density 2000 --viscosity 0.1 --cohesion 5000 --friction-angle 40" \
+    "--time 0.3 --snapshot-every 0.01 $ep_run --basal-friction-angle 20" "$inc_meas"
+done
+for dp in $(spacings 0.0125 0.00625 0.003125); do
+  for a in 0.5 1 1.5 3 5 8; do
+    [[ $dp == 0.003125 ]] && [[ $a == 5 || $a == 8 ]] && continue
+    run column 2 "$dp" "elastoplastic/a=$a" "$col_case --aspect $a" "$col_run $ep_run" \
+      "--column 0.1 --aspect $a"
   done
 done
 fi

@@ -14,10 +14,18 @@
  *   return mapping, non-associated with dilatancy psi = 0 (the plastic flow
  *     keeps the volume, so the pressure is left to the EOS): s is scaled
  *     back radially onto the yield surface;
- *   tension cracking: at the apex p_t = -c / tan(phi) the strength is 0; a
- *     mean stress beyond it is held at p_t (no tension beyond the apex;
- *     for c = 0 no tension at all, which also removes the tensile
- *     instability of the pressure) and s is set to 0.
+ *   tension cut-off: the mass takes no mean tension, p >= 0 (its density
+ *     is held at rho0 or above: a mass that opens cracks, it does not
+ *     pull), so the strength is tau_y = c + p tan(phi) >= c, the paper's
+ *     eq 19 with p clipped at 0. This is also the cure for SPH's tensile
+ *     instability that the model takes: with the Drucker-Prager apex at
+ *     -c / tan(phi) instead, a cohesive block bouncing on its plate grew
+ *     an oscillation of its normal force from 15% to 75% in 0.3 s
+ *     (docs/solver.md); tension is left to principal stresses of the
+ *     deviator, at most about c. The price: a vertical cut stands to the
+ *     tension-crack height 2 c / (rho g) tan(45 + phi/2), half the
+ *     H_c = 4 c / (rho g) tan(45 + phi/2) of a material with tensile
+ *     strength.
  * The time step adds the shear wave to the sound speed: the P-wave speed
  * sqrt(c^2 + 4 G / (3 rho)) enters the CFL condition. */
 #ifndef LSPH_SPH_PLASTICITY_H
@@ -27,17 +35,10 @@
 
 #include "state.h"
 
-/* The mean stress below which the material cracks, Pa (-inf when it has no
- * friction: a purely cohesive material keeps its strength in tension). */
-static inline double sph_ep_tension(double cohesion, double tan_phi) {
-  return tan_phi > 0.0 ? -cohesion / tan_phi : -INFINITY;
-}
-
-/* The Drucker-Prager strength sqrt(J2) at pressure p (0 at and beyond the
- * apex). */
+/* The Drucker-Prager strength sqrt(J2) at pressure p (p >= 0 after the
+ * tension cut-off; below 0 it counts as 0). */
 static inline double sph_ep_strength(double cohesion, double tan_phi, double p) {
-  double t = cohesion + p * tan_phi;
-  return t > 0.0 ? t : 0.0;
+  return cohesion + (p > 0.0 ? p : 0.0) * tan_phi;
 }
 
 /* sqrt(J2) of a deviatoric stress s (components T_XX..T_YZ). */
@@ -47,9 +48,8 @@ static inline double sph_ep_sqrt_j2(const double s[T_N]) {
   return sqrt(0.5 * d);
 }
 
-/* The return mapping: s scaled back onto the yield surface at pressure p
- * (tension cracking beyond the apex). Returns 1 when s was at or beyond
- * yield (plastic), 0 when elastic. */
+/* The return mapping: s scaled back onto the yield surface at pressure p.
+ * Returns 1 when s was at or beyond yield (plastic), 0 when elastic. */
 static inline int sph_ep_return(double s[T_N], double cohesion, double tan_phi, double p) {
   double ty = sph_ep_strength(cohesion, tan_phi, p);
   double j = sph_ep_sqrt_j2(s);

@@ -253,7 +253,7 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     double phib = c->basal_friction_deg >= 0 ? c->basal_friction_deg
                                              : mat->m[q].friction_angle_deg;
     s->mat[q].tan_phi_basal = tan(phib * M_PI / 180.0);
-    s->mat[q].p_tension = sph_ep_tension(s->mat[q].cohesion, s->mat[q].tan_phi);
+    s->mat[q].p_tension = 0.0; /* the tension cut-off (plasticity.h) */
   }
   s->plastic = plastic;
   /* h_max: the larger of the mass's thickness and its fall height to the
