@@ -83,4 +83,27 @@ for dim in 2 3; do
     done
   done
 done
+# the elasto-plastic model: its stress is a state of the checkpoint, its
+# rate a lagged rate of pec
+for dim in 2 3; do
+  dp=0.025
+  [ "$dim" = 3 ] && dp=0.05
+  "$CASE" incline --dim "$dim" --dp "$dp" --density 2000 --viscosity 0.1 --cohesion 1000 \
+    --friction-angle 30 --angle 35 -o "$T/ep$dim.h5" || fail=1
+  for integ in pc pec; do
+    tag="${dim}D elastoplastic $integ"
+    p="$T/ep$dim$integ"
+    run "$T/ep$dim.h5" --rheology elastoplastic --integrator "$integ" --max-steps $N \
+      -o "$p.full.h5" || fail=1
+    run "$T/ep$dim.h5" --rheology elastoplastic --integrator "$integ" --max-steps 73 \
+      -o "$p.73.h5" || fail=1
+    run --resume "$p.73.h5" --max-steps $N -o "$p.r.h5" || fail=1
+    if out=$(same "$p.full.h5" "$p.r.h5"); then
+      echo "ok: $tag: resumed after step 73 bit-identical"
+    else
+      echo "FAIL: $tag: resumed after step 73: $out"
+      fail=1
+    fi
+  done
+done
 exit $fail
