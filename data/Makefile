@@ -13,7 +13,7 @@ include $(here)scene.env
 LSPH ?= $(here)../build/tools/
 OUT ?= out/make
 export OMP_WAIT_POLICY ?= passive
-RUN_OPTIONS ?= --until-rest --max-time 150 --snapshot-every 5
+RUN_OPTIONS ?= --until-rest --max-time 150 --snapshot-every 5 --rheology $(RHEOLOGY)
 
 # 2D profile for the sensitivity sweep: a line down the flow path (output
 # CRS), the source's stretch along it (m), spacing, simulated time

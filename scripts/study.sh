@@ -19,12 +19,13 @@ say() { printf 'study: %s\n' "$*" >&2; }
 [ -f "$DEM" ] || scripts/default-scene.sh "$DEM"
 mkdir -p "$out"
 
-say "terrain: $DEM at $SPACING m in $CRS, window $WINDOW; source: $RELEASE, $THICKNESS m of $MATERIAL"
+say "terrain: $DEM at $SPACING m in $CRS, window $WINDOW; source: $RELEASE, $THICKNESS m of $MATERIAL ($RHEOLOGY)"
 rm -f "$out/run.h5"
 run_status=0
 "$bin/lsph-dem2bnd" "$DEM" --t_srs "$CRS" --window "$WINDOW" -s "$SPACING" |
   "$bin/lsph-seed" --release "$RELEASE" --thickness "$THICKNESS" --material "$MATERIAL" |
-  "$bin/lsph-run" --until-rest --max-time 150 --snapshot-every 5 -o "$out/run.h5" || run_status=$?
+  "$bin/lsph-run" --until-rest --max-time 150 --snapshot-every 5 --rheology "$RHEOLOGY" \
+    -o "$out/run.h5" || run_status=$?
 # a run stopped by a guard keeps its last good state: report that one, and
 # say so, but do not pass it off as a finished study
 [ -f "$out/run.h5" ] || exit 1

@@ -52,6 +52,7 @@ cli_tests = {
   'resume_bits': 'cli/resume_bits.sh',
   'run_target': 'cli/run_target.sh',
   'run_rest': 'cli/run_rest.sh',
+  'run_yield': 'cli/run_yield.sh',
   'cli_case': 'cli/case.sh',
   'cli_case_channel': 'cli/case_channel.sh',
   'cli_case_flume': 'cli/case_flume.sh',

@@ -473,9 +473,7 @@ void sph_fluid_rates(lsph_sim *s) {
     const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
     const double vi[3] = {f->vx[i], f->vy[i], f->vz[i]};
     const double ri = f->rho[i];
-    /* the elasto-plastic mass is not glued to the wall: its tension does not
-     * pull on it (the wall's own pressure is never below 0, walls.c) */
-    const double Pi = plastic && f->p_rho2[i] < 0.0 ? 0.0 : f->p_rho2[i];
+    const double Pi = f->p_rho2[i];
     const double ci = f->sound[i];
     const double mui = f->mu[i];
     double ti[T_N];

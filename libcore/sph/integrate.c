@@ -23,12 +23,12 @@
  * (predictor: from sig0 by h dsig; corrector: 2 (sig0 + h dsig) - sig0,
  * with h = dt/2, the form of eqs 25-27), each stage returned onto the yield
  * surface at the pressure of the stage's density (plasticity.h); a density
- * below that of the tension cut-off is raised to it, so that the state's
- * mean stress stays at the apex (a mass that opens does not pull). */
+ * below that of the tension cut-off (rho0) is raised to it: a mass that
+ * opens does not pull. */
 static void stress_stage(lsph_sim *s, size_t i, double h, int corrector) {
   sph_fluid_state *f = &s->f;
   const sph_material_row *m = &s->mat[f->mat[i]];
-  /* the mean stress of the state held at the apex (tension cracking) */
+  /* the tension cut-off */
   if (f->rho[i] < m->rho_tension) f->rho[i] = m->rho_tension;
   double p = sph_eos_pressure(f->rho[i], m->rho0, s->c0);
   if (p < m->p_tension) p = m->p_tension;

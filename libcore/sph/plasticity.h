@@ -17,15 +17,13 @@
  *   tension cut-off: the mass takes no mean tension, p >= 0 (its density
  *     is held at rho0 or above: a mass that opens cracks, it does not
  *     pull), so the strength is tau_y = c + p tan(phi) >= c, the paper's
- *     eq 19 with p clipped at 0. This is also the cure for SPH's tensile
- *     instability that the model takes: with the Drucker-Prager apex at
- *     -c / tan(phi) instead, a cohesive block bouncing on its plate grew
- *     an oscillation of its normal force from 15% to 75% in 0.3 s
- *     (docs/solver.md); tension is left to principal stresses of the
+ *     eq 19 with p clipped at 0. It is the model's cure for SPH's
+ *     tensile instability: no mean tension, so no pressure that pulls
+ *     particles into clumps; tension is left to principal stresses of the
  *     deviator, at most about c. The price: a vertical cut stands to the
  *     tension-crack height 2 c / (rho g) tan(45 + phi/2), half the
  *     H_c = 4 c / (rho g) tan(45 + phi/2) of a material with tensile
- *     strength.
+ *     strength (docs/solver.md).
  * The time step adds the shear wave to the sound speed: the P-wave speed
  * sqrt(c^2 + 4 G / (3 rho)) enters the CFL condition. */
 #ifndef LSPH_SPH_PLASTICITY_H
