@@ -21,6 +21,9 @@ PROFILE ?= 748200,4045425,751800,4045425
 PROFILE_SOURCE ?= 150,550
 PROFILE_SPACING ?= 5
 SWEEP_TIME ?= 90
+# the sweep's rheology: the paper's Cross model (elastoplastic: the same
+# cases with the elasto-plastic model, docs/validation.md, rung 8)
+SWEEP_RHEOLOGY ?= cross
 
 .PHONY: all sweep clean
 .DELETE_ON_ERROR:
@@ -73,7 +76,7 @@ $(SW)/case%.seeded.h5: $(SW)/profile.h5
 	  --cohesion $(call case_field,$*,2) --viscosity $(call case_field,$*,3) -o $@
 
 $(SW)/case%.run.h5: $(SW)/case%.seeded.h5
-	$(LSPH)lsph-run $< -q --time $(SWEEP_TIME) --series-every 0.5 \
+	$(LSPH)lsph-run $< -q --time $(SWEEP_TIME) --series-every 0.5 --rheology $(SWEEP_RHEOLOGY) \
 	  $(if $(filter 0,$(call case_field,$*,4)),--free-slip) -o $@
 
 $(SW)/case%.series.tsv: $(SW)/case%.run.h5
