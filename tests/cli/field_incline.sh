@@ -4,11 +4,13 @@
 # material (c = 30 kPa, phi = 30 degrees, mu_B = 255 Pa s) on a plane DEM
 # tilted by 35 degrees, written by the test through GDAL, through
 # lsph-dem2bnd (dp = 0.5 m, 8 particles across the thickness), lsph-seed
-# and lsph-run --rheology elastoplastic. Its
-# bulk is stronger than its base (the friction boundary has no cohesion), so
-# it slides as a Coulomb block: the down-slope velocity of its centre of
+# and lsph-run --rheology elastoplastic. Its bulk is stronger than its base
+# (the friction boundary has no cohesion), so it slides as a Coulomb block: the down-slope velocity of its centre of
 # mass (snapshots every 0.1 s) grows at g (sin 35 - cos 35 tan 30) =
 # 0.987 m/s^2, within 5% (the tolerance), fitted over 0.5-3 s.
+# Measured: +4.7%; +3.8% for a 20 m x 10 m x 5 m mass, +6.7% for that mass
+# at dp = 1 m (5 particles across): the error falls with the particles
+# across the thickness and with the share of the mass near its free faces.
 set -u
 [ "${LSPH_SANITIZED:-0}" = 1 ] && { echo "skipped under the sanitizers"; exit 77; }
 B="$LSPH_BUILD/tools"
