@@ -12,7 +12,13 @@
  *     neighbour (for the pairing guard);
  *  3. the rates: continuity with delta-SPH (eqs 7-8) and momentum (eqs 9-10,
  *     23-24, or with --viscous-form morris the viscous part as Morris et al.
- *     1997's Laplacian with mu_eff) with gravity.
+ *     1997's Laplacian with mu_eff) with gravity; the elasto-plastic model
+ *     (plasticity.h) takes both, its stress in the stress form and its
+ *     viscosity in Morris's, and bounds the wall's shear by the Coulomb
+ *     friction boundary (coulomb_bound).
+ * With the elasto-plastic model pass 2 also gives the stress rate (the
+ * Jaumann rate from the velocity gradient's symmetric and antisymmetric
+ * parts, gradient_sums.h) that integrate.c moves the stress state with.
  * The pair loops over fluid neighbours (both passes) and over boundary
  * neighbours (pass 2) are SIMD loops; the rates' boundary loop is scalar (a
  * SIMD form of it was no faster: its short lists' loads bound it;
@@ -251,8 +257,9 @@ void sph_fluid_gradients(lsph_sim *s) {
     double mu = sph_effective_viscosity(model, mr->mu_b, ratio, floor_, tau_y, gdot);
     f->near2[i] = near2;
     if (plastic) {
-      /* the elastic-plastic stress of the state plus the viscous stress of
-       * mu_B; the stress rate (plasticity.h) */
+      /* the stress of the state, and its rate (plasticity.h); the
+       * viscosity (mu_B and the damping) acts in Morris's form in the rates
+       * pass */
       double sg[T_N], wh[3] = {0.5 * w[0], 0.5 * w[1], 0.5 * w[2]}, rate[T_N];
       for (int t = 0; t < T_N; t++) sg[t] = f->sig[t][i];
       sph_ep_rate(sg, D, wh, mr->shear_modulus, rate);
@@ -527,10 +534,6 @@ void sph_fluid_rates(lsph_sim *s) {
         acc[1] += cm * (vi[1] - b->vy[j]);
         acc[2] += cm * (vi[2] - b->vz[j]);
       } else if (viscous && wall_shear && b->friction[j]) {
-        /* the elasto-plastic model's friction boundary bounds the wall's
-         * shear traction (walls.c): the pair takes the wall's stress for
-         * both particles, so that the bound holds for the pair (the same
-         * force where the bound is not reached, tau_b ~ tau_i) */
         double S[T_N], o[3];
         double irb2 = 1.0 / (rb * rb);
         for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] * irb2;
