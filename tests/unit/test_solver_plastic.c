@@ -18,6 +18,10 @@
  *     fastest particle is slower than 1e-4 sqrt(g H) (the issue's bounds).
  *     The Cross model on the same scene is printed beside it: it creeps,
  *     and a particle of its creeping toe goes through the plate.
+ *  4. A sand heap on a flat (c = 0, phi = 30 degrees, a 0.5 m x 0.1 m box
+ *     whose ends slump to the angle of repose): the same bounds after 5 s
+ *     of settling (its slumped ends are still slower than 1e-4 sqrt(gH)
+ *     only from 4.5 s on).
  * The incline of the ladder (c = 0, phi = phi_b = 20 degrees) is in
  * docs/validation.md: a mass whose bulk is no stronger than its base
  * shears in the bulk and mobilises less than Coulomb's friction. */
@@ -64,22 +68,29 @@ static lsph_sim *make(const scene *sc) {
 
 /* Down-slope position and velocity of the centre of mass, and the largest
  * particle speed. */
-static void com(lsph_sim *s, double theta, double *x, double *v, double *vmax) {
+static void com3(lsph_sim *s, double theta, double *x, double *zn, double *v, double *vmax) {
   lsph_fluid o = {0};
   lsph_sim_fluid(s, 0, &o);
   const double ct = cos(theta * M_PI / 180), st = sin(theta * M_PI / 180);
-  double sx = 0, sv = 0, m = 0, v2 = 0;
+  double sx = 0, sz = 0, sv = 0, m = 0, v2 = 0;
   for (size_t i = 0; i < o.n; i++) {
     sx += o.m[i] * (o.x[i] * ct - o.z[i] * st);
+    sz += o.m[i] * (o.x[i] * st + o.z[i] * ct);
     sv += o.m[i] * (o.vx[i] * ct - o.vz[i] * st);
     m += o.m[i];
     double q = o.vx[i] * o.vx[i] + o.vy[i] * o.vy[i] + o.vz[i] * o.vz[i];
     if (q > v2) v2 = q;
   }
   *x = sx / m;
+  *zn = sz / m;
   *v = sv / m;
   *vmax = sqrt(v2);
   lsph_fluid_free(&o);
+}
+
+static void com(lsph_sim *s, double theta, double *x, double *v, double *vmax) {
+  double zn;
+  com3(s, theta, x, &zn, v, vmax);
 }
 
 /* The centre of mass's acceleration: the least-squares slope of its
@@ -122,26 +133,29 @@ static void coulomb_block(int dim, double dp) {
 
 /* Settle for 1 s, then the centre of mass's travel and the largest speed
  * over the next `hold` seconds. */
-static void at_rest(int rheology, double hold, double *travel, double *vmax, char *failed,
-                    size_t nfailed) {
-  scene sc = {2, 0.025, 15, 0.5, 0, 0.2, 1000, 30, -1, 0, rheology};
-  lsph_sim *s = make(&sc);
+/* Settle scene sc for `settle` seconds, then the centre of mass's travel
+ * (along and normal to the plate) and the largest speed over the next
+ * `hold` seconds; a run's error into failed (the elasto-plastic model's is
+ * a failed check). */
+static void at_rest(const scene *sc, double settle, double hold, double *travel, double *vmax,
+                    char *failed, size_t nfailed) {
+  lsph_sim *s = make(sc);
   *travel = *vmax = NAN;
   if (!s) return;
   lsph_error e = {0};
-  double x0, x = NAN, v, vm, worst = 0;
-  const int checked = rheology == LSPH_RHEO_ELASTOPLASTIC;
-  int rc = lsph_sim_advance_to(s, 1.0, &e);
+  double x0, z0, x = NAN, z = NAN, v, vm, worst = 0;
+  const int checked = sc->rheology == LSPH_RHEO_ELASTOPLASTIC;
+  int rc = lsph_sim_advance_to(s, settle, &e);
   if (checked) CHECK(rc == 0, "settle: %s", e.msg);
-  com(s, sc.theta, &x0, &v, &vm);
-  for (double t = 1.1; !rc && t <= 1.0 + hold + 1e-9; t += 0.1) {
+  com3(s, sc->theta, &x0, &z0, &v, &vm);
+  for (double t = settle + 0.1; !rc && t <= settle + hold + 1e-9; t += 0.1) {
     rc = lsph_sim_advance_to(s, t, &e);
     if (checked) CHECK(rc == 0, "hold: %s", e.msg);
-    com(s, sc.theta, &x, &v, &vm);
+    com3(s, sc->theta, &x, &z, &v, &vm);
     if (vm > worst) worst = vm;
   }
   snprintf(failed, nfailed, "%s", rc ? e.msg : "");
-  *travel = x - x0;
+  *travel = hypot(x - x0, z - z0);
   *vmax = worst;
   lsph_sim_free(s);
 }
@@ -153,8 +167,10 @@ int main(void) {
   const double H = 0.2, dp = 0.025, hold = 10.0;
   double travel, vmax, ctravel, cvmax;
   char failed[1100], cfailed[1100];
-  at_rest(LSPH_RHEO_ELASTOPLASTIC, hold, &travel, &vmax, failed, sizeof failed);
-  at_rest(LSPH_RHEO_CROSS, hold, &ctravel, &cvmax, cfailed, sizeof cfailed);
+  scene block = {2, 0.025, 15, 0.5, 0, 0.2, 1000, 30, -1, 0, LSPH_RHEO_ELASTOPLASTIC};
+  at_rest(&block, 1.0, hold, &travel, &vmax, failed, sizeof failed);
+  block.rheology = LSPH_RHEO_CROSS;
+  at_rest(&block, 1.0, hold, &ctravel, &cvmax, cfailed, sizeof cfailed);
   printf("at rest on 15 degrees (phi 30), %g s after 1 s of settling: centre of mass moves "
          "%.3g dp, fastest particle %.3g sqrt(gH)\n", hold, travel / dp, vmax / sqrt(g * H));
   printf("the Cross model: %.3g dp, fastest %.3g sqrt(gH)", ctravel / dp, cvmax / sqrt(g * H));
@@ -162,5 +178,16 @@ int main(void) {
   printf("\n");
   CHECK(fabs(travel) < 0.01 * dp, "centre of mass moved %.3g dp", travel / dp);
   CHECK(vmax < 1e-4 * sqrt(g * H), "fastest particle %.3g sqrt(gH)", vmax / sqrt(g * H));
+  /* a sand heap on a flat: a cohesionless box slumps at its ends, and its
+   * slumped ends take 4 s to come below 1e-4 sqrt(gH) (3.6e-4 at 2 s, 9e-5
+   * at 5 s): settled for 5 s, not the block's 1 s */
+  const double Hh = 0.1;
+  scene heap = {2, 0.025, 0, 0.5, 0, Hh, 0, 30, -1, 0, LSPH_RHEO_ELASTOPLASTIC};
+  at_rest(&heap, 5.0, hold, &travel, &vmax, failed, sizeof failed);
+  printf("sand heap on a flat (phi 30, c = 0), %g s after 5 s of settling: centre of mass "
+         "moves %.3g dp, fastest particle %.3g sqrt(gH)\n", hold, travel / dp,
+         vmax / sqrt(g * Hh));
+  CHECK(travel < 0.01 * dp, "heap: centre of mass moved %.3g dp", travel / dp);
+  CHECK(vmax < 1e-4 * sqrt(g * Hh), "heap: fastest particle %.3g sqrt(gH)", vmax / sqrt(g * Hh));
   return test_summary("solver_plastic");
 }
