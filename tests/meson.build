@@ -54,6 +54,7 @@ cli_tests = {
   'run_rest': 'cli/run_rest.sh',
   'run_yield': 'cli/run_yield.sh',
   'field_incline': 'cli/field_incline.sh',
+  'terrain_holds': 'cli/terrain_holds.sh',
   'cli_case': 'cli/case.sh',
   'cli_case_channel': 'cli/case_channel.sh',
   'cli_case_flume': 'cli/case_flume.sh',

@@ -74,6 +74,9 @@ static void help(void) {
       "  --mu0-ratio R        Cross model mu0 / mu_B (1000)\n"
       "  --shear-floor G      1/s, shear-rate floor of plain Bingham (1e-9)\n"
       "  --free-slip          every boundary free slip (no wall shear)\n"
+      "  --no-terrain-hold    do not put fluid particles that went below the terrain's\n"
+      "                       surface (the file's DEM or profile) back on it after each\n"
+      "                       step (docs/solver.md, \"Terrain that holds\")\n"
       "  --integrator pec|pc  time integrator: the paper's predictor-corrector with\n"
       "                       its predictor on the last step's mid-point rates, one\n"
       "                       evaluation a step (pec, the default), or on rates\n"
@@ -184,7 +187,7 @@ enum {
   O_TIME = 256, O_REST, O_REST_FRAC, O_REST_TIME, O_MAX_TIME, O_SNAP, O_SERIES, O_CKPT,
   O_CKPT_EVERY, O_RESUME, O_DRY, O_KERNEL, O_INTEG, O_HF, O_RHEO, O_MU0, O_FLOOR, O_FREE, O_CFL,
   O_VISC, O_FORCE, O_C0, O_C0B, O_HMAX, O_ALPHA, O_BETA, O_DELTA, O_XI, O_GRAV, O_BAND, O_DTFLOOR,
-  O_PAIRING, O_POISSON, O_SHEAR_MOD, O_BASAL, O_EP_DAMP, O_VFORM, O_MAX_STEPS, O_TARGET, O_FREEZE, O_HELP, O_VERSION
+  O_PAIRING, O_POISSON, O_SHEAR_MOD, O_BASAL, O_EP_DAMP, O_NO_HOLD, O_VFORM, O_MAX_STEPS, O_TARGET, O_FREEZE, O_HELP, O_VERSION
 };
 
 int main(int argc, char **argv) {
@@ -224,6 +227,7 @@ int main(int argc, char **argv) {
       {"shear-modulus", required_argument, 0, O_SHEAR_MOD},
       {"basal-friction-angle", required_argument, 0, O_BASAL},
       {"ep-damping", required_argument, 0, O_EP_DAMP},
+      {"no-terrain-hold", no_argument, 0, O_NO_HOLD},
       {"target-error", required_argument, 0, O_TARGET},
       {"help", no_argument, 0, O_HELP}, {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0}};
   int ch;
@@ -293,6 +297,7 @@ int main(int argc, char **argv) {
         if (!(c.shear_floor > 0)) tool_usage_error("--shear-floor: must be positive");
         break;
       case O_FREE: c.free_slip = 1; break;
+      case O_NO_HOLD: c.terrain_hold = 0; break;
       case O_INTEG:
         if (!strcmp(optarg, "pc")) c.integrator = LSPH_INTEGRATOR_PC;
         else if (!strcmp(optarg, "pec")) c.integrator = LSPH_INTEGRATOR_PEC;

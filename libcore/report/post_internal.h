@@ -32,6 +32,7 @@ typedef struct post_run {
   double *t, *ke, *max_speed, *front, *rear, *front_speed, *rear_speed;
   char run_status[128];
   double end_time;
+  double terrain_held[2]; /* /run@terrain_held: particle-steps, steps (NaN: none) */
   double described_volume;
 } post_run;
 

@@ -124,6 +124,8 @@ char *lsph_report_format(const lsph_report *r, int json) {
   str(&c, "duration_basis", r->duration_basis);
   num(&c, "end_time_s", r->end_time_s, "s");
   str(&c, "run_status", r->run_status);
+  num(&c, "terrain_held", r->terrain_held, "-");
+  num(&c, "terrain_held_steps", r->terrain_held_steps, "-");
 
   const char *vu = d3 ? "m3" : "m2"; /* volume unit */
   char key[64];

@@ -222,6 +222,9 @@ int post_run_read(const char *input, double at_time, post_run *run,
   }
   if (lsph_file_get_attr_f64(run->file, "/run", "end_time", 1, &run->end_time, &quiet))
     run->end_time = run->nseries ? run->t[run->nseries - 1] : NAN;
+  if (!lsph_file_has_attr(run->file, "/run", "terrain_held") ||
+      lsph_file_get_attr_f64(run->file, "/run", "terrain_held", 2, run->terrain_held, &quiet))
+    run->terrain_held[0] = run->terrain_held[1] = NAN;
   if (lsph_file_has(run->file, "/source") &&
       lsph_file_get_attr_f64(run->file, "/source", "described_volume", 1,
                              &run->described_volume, &quiet))

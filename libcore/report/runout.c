@@ -106,6 +106,8 @@ void post_series(const post_run *run, double rest_fraction, lsph_report *r) {
   r->max_speed_m_s = max_abs(run->max_speed, n);
   r->end_time_s = run->end_time;
   snprintf(r->run_status, sizeof r->run_status, "%s", run->run_status);
+  r->terrain_held = run->terrain_held[0];
+  r->terrain_held_steps = run->terrain_held[1];
   r->duration_s = NAN;
   r->duration_basis[0] = '\0';
   if (run->ke && n) {

@@ -61,12 +61,12 @@ void seed_particles_free(seed_particles *p) {
   memset(p, 0, sizeof *p);
 }
 
-int seed_fill_column(seed_particles *p, const seed_terrain *t, long i, long j,
+int seed_fill_column(seed_particles *p, const lsph_heightfield *t, long i, long j,
                      long layers, int32_t material, int32_t source) {
   double dp = t->dp;
   double x = seed_lattice_coord(i, dp);
   double y = t->dim == 3 ? seed_lattice_coord(j, dp) : 0.0;
-  double zb = seed_terrain_z(t, x, y);
+  double zb = lsph_heightfield_z(t, x, y);
   for (long k = 0; k < layers; k++) {
     int st = seed_particles_add(p, i, t->dim == 3 ? j : 0, k, x, y,
                                 zb + ((double)k + 0.5) * dp,

@@ -196,8 +196,8 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
     snprintf(what, sizeof what, "material '%s'", o->materials[k].name);
     if ((st = lsph_material_validate(&o->materials[k], what, e))) return st;
   }
-  seed_terrain t;
-  if ((st = seed_terrain_load(f, &t, e))) return st;
+  lsph_heightfield t;
+  if ((st = lsph_heightfield_load(f, &t, e))) return st;
   const double dp = t.dp, cell = t.dim == 3 ? dp * dp * dp : dp * dp;
   const char *unit = t.dim == 3 ? "m^3" : "m^2";
 
@@ -295,7 +295,7 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
   lsph_fluid_free(&fl);
   seed_particles_free(&p);
   lsph_materials_free(&table);
-  seed_terrain_free(&t);
+  lsph_heightfield_free(&t);
   return st;
 }
 

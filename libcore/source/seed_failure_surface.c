@@ -14,7 +14,7 @@
 
 int seed_failure_surface(const seed_context *c, const lsph_source *s, seed_particles *p,
                          double *described, lsph_error *e) {
-  const seed_terrain *t = c->terrain;
+  const lsph_heightfield *t = c->terrain;
   const int below = s->kind == LSPH_SOURCE_FAILURE_SURFACE;
   *described = 0;
   int st;

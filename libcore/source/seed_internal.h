@@ -9,41 +9,12 @@
 #include <stdint.h>
 
 #include "lsph/grid.h"
+#include "lsph/heightfield.h"
 #include "lsph/log.h"
 #include "lsph/particles.h"
 #include "lsph/pipefile.h"
 #include "lsph/seed.h"
 #include "lsph/status.h"
-
-/* The terrain as z(x, y) in local coordinates (relative to the origin). */
-typedef struct seed_terrain {
-  int dim;
-  double origin[3];
-  double dp;
-  char *crs_wkt;
-  const char *name; /* the input file, for messages */
-  lsph_grid elev;   /* 3D: /terrain/elevation (CRS coordinates, elevations) */
-  size_t np;        /* 2D: /terrain/profile samples */
-  double *s, *z, *x, *y;
-} seed_terrain;
-
-int seed_terrain_load(lsph_file *f, seed_terrain *t, lsph_error *e);
-void seed_terrain_free(seed_terrain *t);
-/* Terrain elevation relative to origin[2] at local (x, y) (2D: x = s); NaN
- * off the terrain. */
-double seed_terrain_z(const seed_terrain *t, double x, double y);
-/* Vertical component of the terrain's upward unit normal (1 on flat
- * ground); NaN off the terrain. */
-double seed_terrain_nz(const seed_terrain *t, double x, double y);
-/* CRS coordinates of local plan point (x, y) (2D: along the profile). */
-void seed_terrain_crs_xy(const seed_terrain *t, double x, double y, double *cx,
-                         double *cy);
-/* Local coordinates of CRS point (cx, cy) (3D only). */
-static inline void seed_terrain_local_xy(const seed_terrain *t, double cx, double cy,
-                                         double *x, double *y) {
-  *x = cx - t->origin[0];
-  *y = cy - t->origin[1];
-}
 
 /* Lattice: plan points at ((i + 1/2) dp, (j + 1/2) dp) relative to the
  * origin; layer k of a column at terrain + (k + 1/2) dp. */
@@ -83,12 +54,12 @@ int seed_plan_fits(const seed_particles *p, long ni, long nj, const char *what, 
                    lsph_error *e);
 
 /* Append one column of `layers` particles above plan point (i, j). */
-int seed_fill_column(seed_particles *p, const seed_terrain *t, long i, long j,
+int seed_fill_column(seed_particles *p, const lsph_heightfield *t, long i, long j,
                      long layers, int32_t material, int32_t source);
 
 /* What every source gets. */
 typedef struct seed_context {
-  const seed_terrain *terrain;
+  const lsph_heightfield *terrain;
   const lsph_seed_options *options;
   lsph_materials *table;  /* /materials being built */
   const lsph_log *log;
@@ -127,7 +98,7 @@ int seed_thickness_grid(const seed_context *c, const lsph_source *s,
  * dp/2), to resample rasters onto; and a grid sampled along the profile:
  * mode 0 a thickness (by cell), 1 the terrain minus the grid (a failure
  * surface), 2 the grid minus the terrain (a pre-failure surface). */
-int seed_profile_target(const seed_terrain *t, lsph_grid *g, lsph_error *e);
+int seed_profile_target(const lsph_heightfield *t, lsph_grid *g, lsph_error *e);
 int seed_profile_grid(const seed_context *c, const lsph_source *s, const lsph_grid *g,
                       int mode, seed_particles *p, double *described, lsph_error *e);
 

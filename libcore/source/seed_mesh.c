@@ -14,7 +14,7 @@
 
 int seed_mesh(const seed_context *c, const lsph_source *s, seed_particles *p,
               double *described, lsph_error *e) {
-  const seed_terrain *t = c->terrain;
+  const lsph_heightfield *t = c->terrain;
   const double dp = t->dp;
   *described = 0;
   if (t->dim != 3)
@@ -71,7 +71,7 @@ int seed_mesh(const seed_context *c, const lsph_source *s, seed_particles *p,
   for (size_t q = 0; q < ncol; q++) {
     double x = seed_lattice_coord(i0 + (long)(q % (size_t)ni), dp);
     double y = seed_lattice_coord(j0 + (long)(q / (size_t)ni), dp);
-    zb[q] = seed_terrain_z(t, x, y);
+    zb[q] = lsph_heightfield_z(t, x, y);
     /* off the terrain: test the column through the whole mesh, to tell
      * whether the mesh reaches there */
     double base = isnan(zb[q]) ? b[2] - 0.5 * dp : zb[q];

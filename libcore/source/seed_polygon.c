@@ -10,7 +10,7 @@
 
 int seed_polygon(const seed_context *c, const lsph_source *s, seed_particles *p,
                  double *described, lsph_error *e) {
-  const seed_terrain *t = c->terrain;
+  const lsph_heightfield *t = c->terrain;
   const double dp = t->dp;
   const int normal = c->options->normal_thickness;
   *described = 0;
@@ -43,8 +43,8 @@ int seed_polygon(const seed_context *c, const lsph_source *s, seed_particles *p,
 
     double b[4], lx0, ly0, lx1, ly1;
     lsph_polygon_bounds(poly, b);
-    seed_terrain_local_xy(t, b[0], b[1], &lx0, &ly0);
-    seed_terrain_local_xy(t, b[2], b[3], &lx1, &ly1);
+    lsph_heightfield_local_xy(t, b[0], b[1], &lx0, &ly0);
+    lsph_heightfield_local_xy(t, b[2], b[3], &lx1, &ly1);
     long i0, i1, j0, j1;
     seed_lattice_range(lx0, lx1, dp, &i0, &i1);
     seed_lattice_range(ly0, ly1, dp, &j0, &j1);
@@ -75,19 +75,19 @@ int seed_polygon(const seed_context *c, const lsph_source *s, seed_particles *p,
       for (long ii = 0; ii < ni; ii++) {
         double x = seed_lattice_coord(i0 + ii, dp), cx, cy;
         long *l = &layers[jj * ni + ii];
-        seed_terrain_crs_xy(t, x, y, &cx, &cy);
+        lsph_heightfield_crs_xy(t, x, y, &cx, &cy);
         if (!lsph_polygon_contains(poly, cx, cy)) {
           *l = -1;
           continue;
         }
-        double zb = seed_terrain_z(t, x, y);
+        double zb = lsph_heightfield_z(t, x, y);
         if (isnan(zb)) {
           *l = -2;
           continue;
         }
         double h = thick;
         if (normal) {
-          double nz = seed_terrain_nz(t, x, y);
+          double nz = lsph_heightfield_nz(t, x, y);
           h /= nz;
           secant[jj] += 1.0 / nz;
         }

@@ -8,7 +8,7 @@
 
 #include "seed_internal.h"
 
-int seed_profile_target(const seed_terrain *t, lsph_grid *g, lsph_error *e) {
+int seed_profile_target(const lsph_heightfield *t, lsph_grid *g, lsph_error *e) {
   double b[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
   for (size_t k = 0; k < t->np; k++) {
     if (t->x[k] < b[0]) b[0] = t->x[k];
@@ -44,10 +44,10 @@ static double cell_value(const lsph_grid *g, double cx, double cy) {
 
 /* Thickness at profile distance s (terrain_abs: the terrain's elevation
  * there); 0 where there is none. */
-static double thickness_at(const seed_terrain *t, const lsph_grid *g, int mode, double s,
+static double thickness_at(const lsph_heightfield *t, const lsph_grid *g, int mode, double s,
                            double terrain_abs, int normal) {
   double cx, cy;
-  seed_terrain_crs_xy(t, s, 0, &cx, &cy);
+  lsph_heightfield_crs_xy(t, s, 0, &cx, &cy);
   double h;
   if (mode == 0) h = cell_value(g, cx, cy);
   else {
@@ -55,13 +55,13 @@ static double thickness_at(const seed_terrain *t, const lsph_grid *g, int mode, 
     h = mode == 1 ? terrain_abs - v : v - terrain_abs;
   }
   if (!(h > 0)) return 0;
-  if (normal) h /= seed_terrain_nz(t, s, 0);
+  if (normal) h /= lsph_heightfield_nz(t, s, 0);
   return h;
 }
 
 int seed_profile_grid(const seed_context *c, const lsph_source *s, const lsph_grid *g,
                       int mode, seed_particles *p, double *described, lsph_error *e) {
-  const seed_terrain *t = c->terrain;
+  const lsph_heightfield *t = c->terrain;
   const double dp = t->dp;
   const int normal = mode == 0 && c->options->normal_thickness;
   *described = 0;
@@ -79,7 +79,7 @@ int seed_profile_grid(const seed_context *c, const lsph_source *s, const lsph_gr
   seed_lattice_range(t->s[0], t->s[t->np - 1], dp, &i0, &i1);
   for (long i = i0; i <= i1 && st == LSPH_OK; i++) {
     double x = seed_lattice_coord(i, dp);
-    double zb = seed_terrain_z(t, x, 0);
+    double zb = lsph_heightfield_z(t, x, 0);
     if (isnan(zb)) continue;
     double h = thickness_at(t, g, mode, x, zb + t->origin[2], normal);
     if (h > 0) st = seed_fill_column(p, t, i, 0, seed_column_layers(h, dp), mat, c->index);

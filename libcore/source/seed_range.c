@@ -7,7 +7,7 @@
 #include "seed_internal.h"
 
 /* Length of the piecewise-linear profile between s1 and s2. */
-static double profile_length(const seed_terrain *t, double s1, double s2) {
+static double profile_length(const lsph_heightfield *t, double s1, double s2) {
   double len = 0;
   for (size_t k = 0; k + 1 < t->np; k++) {
     double a = t->s[k] > s1 ? t->s[k] : s1, b = t->s[k + 1] < s2 ? t->s[k + 1] : s2;
@@ -20,7 +20,7 @@ static double profile_length(const seed_terrain *t, double s1, double s2) {
 
 int seed_range(const seed_context *c, const lsph_source *s, seed_particles *p,
                double *described, lsph_error *e) {
-  const seed_terrain *t = c->terrain;
+  const lsph_heightfield *t = c->terrain;
   const double dp = t->dp;
   *described = 0;
   if (t->dim != 2)
@@ -45,8 +45,8 @@ int seed_range(const seed_context *c, const lsph_source *s, seed_particles *p,
   for (long i = i0; i <= i1 && st == LSPH_OK; i++) {
     double x = seed_lattice_coord(i, dp);
     double h = s->thickness;
-    if (c->options->normal_thickness) h /= seed_terrain_nz(t, x, 0);
-    if (isnan(seed_terrain_z(t, x, 0))) continue;
+    if (c->options->normal_thickness) h /= lsph_heightfield_nz(t, x, 0);
+    if (isnan(lsph_heightfield_z(t, x, 0))) continue;
     st = seed_fill_column(p, t, i, 0, seed_column_layers(h, dp), mat, c->index);
     if (st) st = seed_particles_error(p, "--release-range", dp, st, e);
   }

@@ -20,7 +20,7 @@ static double cell_value(const lsph_grid *g, double cx, double cy) {
 int seed_thickness_grid(const seed_context *c, const lsph_source *s,
                         const lsph_grid *g, int bilinear, int normal,
                         seed_particles *p, double *described, lsph_error *e) {
-  const seed_terrain *t = c->terrain;
+  const lsph_heightfield *t = c->terrain;
   const double dp = t->dp;
   *described = 0;
   int32_t mat;
@@ -38,8 +38,8 @@ int seed_thickness_grid(const seed_context *c, const lsph_source *s,
       double cx = g->gt[0] + (q + 0.5) * g->gt[1], cy = g->gt[3] + (r + 0.5) * g->gt[5];
       if (normal) {
         double lx, ly;
-        seed_terrain_local_xy(t, cx, cy, &lx, &ly);
-        double nz = seed_terrain_nz(t, lx, ly);
+        lsph_heightfield_local_xy(t, cx, cy, &lx, &ly);
+        double nz = lsph_heightfield_nz(t, lx, ly);
         if (nz > 0) h /= nz;
       }
       vol += h * cell_area;
@@ -54,8 +54,8 @@ int seed_thickness_grid(const seed_context *c, const lsph_source *s,
   if (!(vol > 0)) return LSPH_OK; /* the caller names what is missing */
 
   double lx0, ly0, lx1, ly1;
-  seed_terrain_local_xy(t, b[0], b[1], &lx0, &ly0);
-  seed_terrain_local_xy(t, b[2], b[3], &lx1, &ly1);
+  lsph_heightfield_local_xy(t, b[0], b[1], &lx0, &ly0);
+  lsph_heightfield_local_xy(t, b[2], b[3], &lx1, &ly1);
   long i0, i1, j0, j1;
   seed_lattice_range(lx0, lx1, dp, &i0, &i1);
   seed_lattice_range(ly0, ly1, dp, &j0, &j1);
@@ -69,19 +69,19 @@ int seed_thickness_grid(const seed_context *c, const lsph_source *s,
     double y = seed_lattice_coord(j0 + jj, dp);
     for (long ii = 0; ii < ni; ii++) {
       double x = seed_lattice_coord(i0 + ii, dp), cx, cy;
-      seed_terrain_crs_xy(t, x, y, &cx, &cy);
+      lsph_heightfield_crs_xy(t, x, y, &cx, &cy);
       double h = bilinear ? lsph_grid_sample(g, cx, cy) : cell_value(g, cx, cy);
       long *l = &layers[jj * ni + ii];
       if (!(h > 0)) {
         *l = -1;
         continue;
       }
-      double zb = seed_terrain_z(t, x, y);
+      double zb = lsph_heightfield_z(t, x, y);
       if (isnan(zb)) {
         *l = -2;
         continue;
       }
-      if (normal) h /= seed_terrain_nz(t, x, y);
+      if (normal) h /= lsph_heightfield_nz(t, x, y);
       *l = seed_column_layers(h, dp);
     }
   }
@@ -118,7 +118,7 @@ static int same_crs(const char *a, const char *b) {
 
 int seed_raster(const seed_context *c, const lsph_source *s, seed_particles *p,
                 double *described, lsph_error *e) {
-  const seed_terrain *t = c->terrain;
+  const lsph_heightfield *t = c->terrain;
   *described = 0;
   int st;
   if (t->dim == 2) {

@@ -72,6 +72,9 @@ int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file
       if ((rc = write_column(f, CK "/lagged", stress_rate_cols[t], s->f.n, s->f.dsig[t], "Pa/s",
                              "the last step's mid-point evaluation (pec)", e)))
         return rc;
+    if ((rc = write_column(f, CK "/lagged", "wall_kind", s->f.n, s->f.wall_kind, "1",
+                           "kind of the nearest surface boundary particle (pec)", e)))
+      return rc;
     if ((rc = lsph_file_set_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
       return rc;
   }
@@ -79,6 +82,8 @@ int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file
   if ((rc = sph_pairs_checkpoint_write(s, f, CK "/lists", e)) ||
       (rc = sph_rest_checkpoint_write(s, f, CK "/rest", e)))
     return rc;
+  double held[2] = {s->terrain_held_total, (double)s->terrain_held_steps};
+  if ((rc = lsph_file_set_attr_f64(f, CK, "terrain_held", 2, held, e))) return rc;
   double t = s->time;
   double v[4] = {r->next_snapshot, r->next_series, r->peak_ke, r->below_since};
   if ((rc = lsph_file_set_attr_f64(f, CK, "time", 1, &t, e)) ||
@@ -153,6 +158,12 @@ int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_err
       (rc = lsph_file_get_attr_i64(f, CK, "snapshots", &ns, e)))
     return rc;
   s->steps = (long)steps;
+  if (lsph_file_has_attr(f, CK, "terrain_held")) {
+    double held[2];
+    if ((rc = lsph_file_get_attr_f64(f, CK, "terrain_held", 2, held, e))) return rc;
+    s->terrain_held_total = held[0];
+    s->terrain_held_steps = (long)held[1];
+  }
   r->next_snapshot = v[0];
   r->next_series = v[1];
   r->peak_ke = v[2];
@@ -169,6 +180,9 @@ int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_err
     for (int t = 0; s->plastic && t < T_N; t++)
       if ((rc = read_column(f, CK "/lagged", stress_rate_cols[t], s->f.n, s->f.dsig[t], e)))
         return rc;
+    if (lsph_file_has(f, CK "/lagged/wall_kind") && /* files before it: terrain */
+        (rc = read_column(f, CK "/lagged", "wall_kind", s->f.n, s->f.wall_kind, e)))
+      return rc;
     if ((rc = lsph_file_get_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
       return rc;
     s->lagged = 1;

@@ -11,7 +11,7 @@
   X(rest_fraction) X(rest_time) X(max_time) X(snapshot_every) X(series_every)
 #define CONTROLS_INT(X)                                                          \
   X(kernel) X(rheology) X(free_slip) X(delta_form) X(viscous_form) X(integrator)  \
-  X(reorder_every) X(until_rest)
+  X(reorder_every) X(until_rest) X(terrain_hold)
 
 int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *e) {
   int rc;
@@ -36,7 +36,8 @@ int sph_controls_write(lsph_file *f, const lsph_solver_controls *c, lsph_error *
 static int added_later(const char *name) {
   static const char *later[] = {"dt_floor", "pairing_limit", "viscous_form", "max_steps",
                                 "freeze_speed", "integrator", "poisson_ratio",
-                                "shear_modulus", "basal_friction_deg", "ep_damping"};
+                                "shear_modulus", "basal_friction_deg", "ep_damping",
+                                "terrain_hold"};
   for (size_t k = 0; k < sizeof later / sizeof *later; k++)
     if (!strcmp(name, later[k])) return 1;
   return 0;

@@ -488,6 +488,7 @@ void sph_fluid_rates(lsph_sim *s) {
     double acc[3], drho;
     double wp[3] = {0, 0, 0}, wn[3] = {0, 0, 0}, ws[3] = {0, 0, 0}; /* plastic */
     double best_r2 = s->k.support2, gap = INFINITY; /* within the support only */
+    double gap_kind = LSPH_BND_TERRAIN;
     rates_fluid_sums_of_run(s, i, viscous, &drho, acc);
     const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
     const double *bF = P->fb_f + i * (size_t)P->slots_fb;
@@ -500,6 +501,7 @@ void sph_fluid_rates(lsph_sim *s) {
       if (b->layer[j] == 0 && r2 < best_r2) {
         best_r2 = r2;
         gap = dx[0] * b->nx[j] + dx[1] * b->ny[j] + dx[2] * b->nz[j];
+        gap_kind = b->kind[j];
       }
       double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
       double rb = b->rho[j], mb = b->rho0[j] * b->vol[j];
@@ -553,5 +555,6 @@ void sph_fluid_rates(lsph_sim *s) {
     f->az[i] = acc[2] - grav;
     f->drho[i] = drho;
     f->wall_gap[i] = gap;
+    f->wall_kind[i] = gap_kind;
   }
 }

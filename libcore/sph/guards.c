@@ -2,7 +2,10 @@
  * density leaves the band |rho/rho0 - 1| <= density_band, a particle is more
  * than dp/2 behind the first layer of the boundary next to it (more than one
  * spacing below the wall surface, which lies half a spacing above that
- * layer: it went through), or a particle leaves the domain (the boundary's box widened by
+ * layer: it went through; next to the terrain of a scene whose terrain is a
+ * height function, more than dp/2 below that surface, which the terrain
+ * hold keeps it above: an actual failure, not a rough cell's nearest
+ * particle), or a particle leaves the domain (the boundary's box widened by
  * two kernel supports sideways and one below; no limit above). The message
  * names the step, the time, the particle (its row in /fluid) and the cause;
  * the lowest row is named when several fail.
@@ -66,6 +69,21 @@ int sph_guard_finite(lsph_sim *s, const char *stage, lsph_error *e) {
   return blow_up(s, bad, cause, e);
 }
 
+/* Whether fluid particle i went through the boundary: more than dp/2
+ * behind the first layer of the nearest surface particle (gap = -dp/2:
+ * more than dp below the wall's surface); next to the terrain of a scene
+ * whose terrain is a height function (terrain_hold.c), more than dp/2 below
+ * that surface instead, measured along the vertical, which a rough DEM's
+ * nearest particle does not misjudge. */
+static int through_ground(const lsph_sim *s, size_t i, double gap) {
+  const sph_fluid_state *f = &s->f;
+  if (s->terrain && f->wall_kind[i] == LSPH_BND_TERRAIN) {
+    double zs = lsph_heightfield_z(s->terrain, f->x[i], f->y[i]);
+    if (!isnan(zs)) return f->z[i] < zs - 0.5 * s->dp;
+  }
+  return f->wall_gap[i] < gap;
+}
+
 int sph_guard_state(lsph_sim *s, lsph_error *e) {
   const sph_fluid_state *f = &s->f;
   const double band = s->c.density_band, gap = -0.5 * s->dp;
@@ -79,7 +97,7 @@ int sph_guard_state(lsph_sim *s, lsph_error *e) {
       w = 1;
     else if (fabs(r) > band)
       w = 2;
-    else if (f->wall_gap[i] < gap)
+    else if (through_ground(s, i, gap))
       w = 3;
     if (w && (bad == (size_t)-1 || f->id[i] < f->id[bad])) {
       bad = i;
@@ -93,6 +111,10 @@ int sph_guard_state(lsph_sim *s, lsph_error *e) {
   else if (why == 2)
     snprintf(cause, sizeof cause, "has density %.4g kg/m^3, outside %.3g%% of rho0",
              f->rho[bad], 100.0 * band);
+  else if (s->terrain && f->wall_kind[bad] == LSPH_BND_TERRAIN &&
+           !isnan(lsph_heightfield_z(s->terrain, f->x[bad], f->y[bad])))
+    snprintf(cause, sizeof cause, "went through the terrain (%.3g m below its surface)",
+             lsph_heightfield_z(s->terrain, f->x[bad], f->y[bad]) - f->z[bad]);
   else
     snprintf(cause, sizeof cause, "went through the boundary (%.3g m behind its surface)",
              -f->wall_gap[bad]);

@@ -92,6 +92,7 @@ int sph_integrate(lsph_sim *s, double dt, lsph_error *e) {
   }
   if (s->dim == 2)
     for (size_t i = 0; i < n; i++) f->y[i] = f->vy[i] = 0.0;
+  sph_terrain_hold(s);
   s->time += dt;
   s->steps++;
   s->evaluated = 0;
@@ -119,7 +120,7 @@ void sph_reorder(lsph_sim *s) {
   PERMUTE_D(still);
   /* the rates and what the guards read, which a lagged step keeps */
   PERMUTE_D(ax); PERMUTE_D(ay); PERMUTE_D(az); PERMUTE_D(drho);
-  PERMUTE_D(p); PERMUTE_D(mu); PERMUTE_D(wall_gap); PERMUTE_D(near2);
+  PERMUTE_D(p); PERMUTE_D(mu); PERMUTE_D(wall_gap); PERMUTE_D(wall_kind); PERMUTE_D(near2);
   /* what a particle held at rest keeps for its neighbours (rest.c) */
   PERMUTE_D(gdot);
   for (int a = 0; a < 3; a++) PERMUTE_D(grho[a]);

@@ -18,7 +18,8 @@ int sph_series_add(sph_series *s, const lsph_sim_stats *st) {
   }
   double v[SER_N] = {st->time, st->dt, st->dt_limit, st->kinetic_energy, st->max_speed,
                      st->front, st->rear, st->front_speed, st->rear_speed, st->mass,
-                     st->paired_share, st->obstacle_force[0], st->obstacle_force[1],
+                     st->paired_share, st->terrain_held, st->obstacle_force[0],
+                     st->obstacle_force[1],
                      st->obstacle_force[2]};
   for (int k = 0; k < SER_N; k++) s->col[k][s->n] = v[k];
   s->n++;
@@ -45,6 +46,8 @@ static const struct {
   {"mass", "kg (kg/m in 2D)", "total fluid mass"},
   {"paired_share", "1",
    "share of the fluid particles closer than dp/4 to a fluid neighbour (pairing)"},
+  {"terrain_held", "1",
+   "fluid particles put back on the terrain surface in the step before this state"},
 };
 
 int sph_series_write(const sph_series *s, lsph_file *f, lsph_error *e) {
@@ -88,7 +91,8 @@ int sph_series_read(sph_series *s, lsph_file *f, lsph_error *e) {
   for (int k = 0; k < SER_FX; k++) {
     char p[128];
     snprintf(p, sizeof p, "/run/series/%s", series_cols[k].name);
-    if (k == SER_PAIRED && !lsph_file_has(f, p)) continue; /* files before it: zeros */
+    if ((k == SER_PAIRED || k == SER_HELD) && !lsph_file_has(f, p))
+      continue; /* files before them: zeros */
     if ((rc = lsph_file_read_array(f, p, LSPH_F64, 1, dims, &buf, e))) return rc;
     if (n) memcpy(s->col[k], buf, n * sizeof(double));
     free(buf);

@@ -21,6 +21,7 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   c->shear_modulus = 0.0;
   c->basal_friction_deg = -1.0;
   c->ep_damping = 1.0;
+  c->terrain_hold = 1;
   c->cfl = 0.25;
   c->viscous_factor = 0.125;
   c->force_factor = 0.25;
@@ -46,7 +47,7 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   {&f->x, &f->y, &f->z, &f->vx, &f->vy, &f->vz, &f->rho, &f->m,                           \
    &f->x0, &f->y0, &f->z0, &f->vx0, &f->vy0, &f->vz0, &f->rho_0,                          \
    &f->p, &f->ax, &f->ay, &f->az, &f->drho, &f->mu, &f->gdot,                             \
-   &f->grho[0], &f->grho[1], &f->grho[2], &f->wall_gap, &f->near2,                        \
+   &f->grho[0], &f->grho[1], &f->grho[2], &f->wall_gap, &f->wall_kind, &f->near2,         \
    &f->tau[0], &f->tau[1], &f->tau[2], &f->tau[3], &f->tau[4], &f->tau[5],                \
    &f->vol, &f->p_rho2, &f->sound, &f->tau_rho2[0], &f->tau_rho2[1],                      \
    &f->tau_rho2[2], &f->tau_rho2[3], &f->tau_rho2[4], &f->tau_rho2[5]}
@@ -123,6 +124,7 @@ void lsph_sim_free(lsph_sim *s) {
   boundary_free(&s->b);
   sph_cells_free(&s->cells);
   sph_pairs_free(&s->pairs);
+  lsph_sim_set_terrain(s, NULL);
   free(s->mat);
   free(s->perm);
   free(s->scratch);
@@ -517,6 +519,9 @@ int lsph_sim_stats_get(lsph_sim *s, lsph_sim_stats *st, lsph_error *e) {
   st->rear_speed = rn ? rs / (double)rn : 0.0;
   memcpy(st->obstacle_force, s->obstacle_force, sizeof st->obstacle_force);
   st->active_boundary = s->cells.nbactive;
+  st->terrain_held = (double)s->terrain_held;
+  st->terrain_held_total = s->terrain_held_total;
+  st->terrain_held_steps = s->terrain_held_steps;
   size_t paired = 0, closest = 0;
   sph_pairing(s, &paired, &closest);
   st->paired_share = f->n ? (double)paired / (double)f->n : 0.0;

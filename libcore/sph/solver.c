@@ -13,6 +13,7 @@
 #include "lsph/accuracy.h"
 #include "lsph/pipefile.h"
 #include "series.h"
+#include "lsph/heightfield.h"
 #include "state.h"
 #include "xdmf.h"
 
@@ -89,6 +90,10 @@ static int write_run(run_ctx *r, const char *status, int final, lsph_error *e) {
       (rc = lsph_file_set_attr_f64(r->f, "/run", "h_max_used", 1, &r->s->h_max, e)) ||
       (rc = lsph_file_set_attr_f64(r->f, "/run", "travel_direction", 3, r->s->direction, e)))
     return rc;
+  if (r->s->terrain) { /* the terrain that holds: particle-steps, steps */
+    double held[2] = {r->s->terrain_held_total, (double)r->s->terrain_held_steps};
+    if ((rc = lsph_file_set_attr_f64(r->f, "/run", "terrain_held", 2, held, e))) return rc;
+  }
   double skipped = r->s->evals_total > 0 ? r->s->evals_skipped / r->s->evals_total : 0.0;
   if (r->c.freeze_speed > 0 &&
       (rc = lsph_file_set_attr_f64(r->f, "/run", "rest_skipped_share", 1, &skipped, e)))
@@ -228,6 +233,18 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   }
   lsph_sim *s = r.s;
   r.c = s->c; /* with the derived h_factor */
+  if (r.c.terrain_hold && lsph_file_has(r.f, dim == 3 ? "/terrain/elevation" : "/terrain/profile")) {
+    lsph_heightfield hf;
+    lsph_error he = {0};
+    if (lsph_heightfield_load(r.f, &hf, &he) == LSPH_OK) {
+      if (lsph_sim_set_terrain(s, &hf)) {
+        lsph_heightfield_free(&hf);
+        free_ctx(&r);
+        return lsph_fail(e, LSPH_ENOMEM, "run: out of memory for the terrain");
+      }
+    } else
+      lsph_logf(lg, LSPH_LOG_WARN, "the terrain is not held as a height function: %s", he.msg);
+  }
   sum->h = s->k.h;
   sum->c0 = s->c0;
   sum->h_max = s->h_max;
@@ -309,7 +326,7 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   double t_start = s->time;
   long steps_start = s->steps;
   const char *status = "completed";
-  int pairing_told = 0;
+  int pairing_told = 0, held_told = 0;
   for (;;) {
     rc = lsph_sim_stats_get(s, &st, e);
     if (rc) break;
@@ -322,6 +339,14 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
                 "run)",
                 s->steps, s->time, 100.0 * st.paired_share, st.closest_particle,
                 st.closest_pair_m / r.dp);
+    }
+    if (!held_told && st.terrain_held > LSPH_TERRAIN_HELD_WARN * (double)s->f.n) {
+      held_told = 1;
+      lsph_logf(lg, LSPH_LOG_WARN,
+                "the terrain held %.0f particles (%.2g%% of the fluid) in the step to t = %.6g s: "
+                "the DEM is rougher than dp = %g m resolves there (a finer spacing, or a DEM "
+                "resampled to about dp, docs/solver.md \"Terrain that holds\")",
+                st.terrain_held, 100.0 * st.terrain_held / (double)s->f.n, s->time, r.dp);
     }
     if (st.kinetic_energy > r.k.peak_ke) r.k.peak_ke = st.kinetic_energy;
     int due = r.c.series_every > 0 ? s->time >= r.k.next_series : 1;
@@ -429,6 +454,9 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   lsph_logf(lg, LSPH_LOG_INFO,
             "%s after %ld steps at t = %.6g s (%.1f s wall; neighbour lists built %ld times)",
             status, s->steps, s->time, wall_now() - wall0, builds);
+  if (s->terrain)
+    lsph_logf(lg, LSPH_LOG_INFO, "terrain: %.0f particle-steps put back on the surface, in %ld "
+              "of %ld steps", s->terrain_held_total, s->terrain_held_steps, s->steps);
   if (r.c.freeze_speed > 0)
     lsph_logf(lg, LSPH_LOG_INFO, "rest economy: %.1f%% of the particle-evaluations skipped, "
               "%zu particles held at rest at the end", 100.0 * s->evals_skipped /

@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "lsph/heightfield.h"
 #include "lsph/solver.h"
 #include "cells.h"
 #include "kernel.h"
@@ -37,6 +38,7 @@ typedef struct sph_fluid_state {
   double *tau[T_N];
   double *grho[3];    /* renormalised density gradient (delta-SPH, Marrone) */
   double *wall_gap;   /* signed distance to the nearest surface boundary particle */
+  double *wall_kind;  /* that particle's kind (enum lsph_boundary_kind), for the guard */
   double *near2;      /* squared distance to the nearest fluid neighbour */
   /* per-particle factors of the pair sums, derived per evaluation so that
    * the pair loops do not divide: m/rho, p/rho^2, c, tau/rho^2 */
@@ -106,6 +108,13 @@ struct lsph_sim {
    * done in all */
   size_t frozen;
   double evals_skipped, evals_total;
+  /* the terrain as a height function (terrain_hold.c; NULL: none), the
+   * particles it held in the last step, and in all: particle-steps and
+   * steps with one or more */
+  lsph_heightfield *terrain;
+  size_t terrain_held;
+  double terrain_held_total;
+  long terrain_held_steps;
 };
 
 /* sim.c */
@@ -125,6 +134,9 @@ double sph_fall_height(int dim, const lsph_boundary *b, const lsph_fluid *f,
 /* rest.c: after a step, hold at rest the particles whose neighbourhood has
  * been still long enough and release those next to one that moves */
 void sph_rest_update(lsph_sim *s);
+/* terrain_hold.c: after a step, put the fluid particles below the terrain
+ * surface back on it */
+void sph_terrain_hold(lsph_sim *s);
 /* timestep.c */
 double sph_time_step(lsph_sim *s, int *limit);
 /* integrate.c */

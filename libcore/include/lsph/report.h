@@ -62,6 +62,9 @@ typedef struct lsph_report {
   double max_speed_m_s, duration_s, end_time_s;
   char duration_basis[32];  /* "solver-rest", "kinetic-energy", "end-time", "" */
   char run_status[128];
+  /* the terrain that holds (NaN: not held): particles put back on the
+   * terrain surface, counted once per step, and the steps that needed it */
+  double terrain_held, terrain_held_steps;
   /* deposit (2D: area fields hold lengths, volume fields areas) */
   double deposit_area_m2;        /* grid cells >= min_thickness */
   double outline_area_m2;        /* alpha shape */

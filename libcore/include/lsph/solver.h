@@ -44,6 +44,10 @@ enum lsph_viscous_form { LSPH_VISCOUS_STRESS = 0, LSPH_VISCOUS_MORRIS = 1 };
 enum lsph_integrator { LSPH_INTEGRATOR_PC = 0, LSPH_INTEGRATOR_PEC = 1 };
 enum lsph_dt_limit { LSPH_DT_CFL = 0, LSPH_DT_VISCOUS = 1, LSPH_DT_FORCE = 2 };
 
+/* lsph_run_file warns once when the terrain holds more than this share of
+ * the fluid in one step (docs/solver.md, "Terrain that holds"). */
+#define LSPH_TERRAIN_HELD_WARN 0.01
+
 /* The artificial viscosity's alpha for the elasto-plastic model (lsph-run
  * takes it when --alpha is not given): 1, as in elasto-plastic SPH for soils
  * (Bui et al. 2008); with the paper's 0.1 the elastic waves of a mass at
@@ -67,6 +71,8 @@ typedef struct lsph_solver_controls {
                            boundary; < 0: the material's own (the default) */
   double ep_damping;    /* a of the damping viscosity nu_d = a h c0 / 8 (1) */
   int free_slip;        /* 1: every boundary free slip, whatever the file says */
+  int terrain_hold;     /* 1: a fluid particle below the terrain's height function
+                           is put back on it after every step (the default) */
   double cfl, viscous_factor, force_factor; /* eq 28: 0.25, 0.125, 0.25 */
   double c0;            /* m/s, speed of sound; 0: c0_beta sqrt(g h_max) */
   double c0_beta;       /* 10 */
@@ -112,6 +118,12 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *b, const lsph_fluid
                     lsph_sim **out, lsph_error *e);
 void lsph_sim_free(lsph_sim *s);
 
+/* The terrain of a scene on a DEM as a height function: after every step a
+ * fluid particle below its surface is put back on it (docs/solver.md,
+ * "Terrain that holds"). The sim takes t over (frees it); NULL removes it. */
+struct lsph_heightfield;
+int lsph_sim_set_terrain(lsph_sim *s, struct lsph_heightfield *t);
+
 /* Advance one time step. A blow-up (NaN, density out of band, a particle
  * through a boundary or out of the domain) fails with LSPH_EDATA and a line
  * naming step, time, particle and cause; the state before it stays
@@ -136,6 +148,10 @@ typedef struct lsph_sim_stats {
   double obstacle_force[3];/* N (N/m in 2D) on kind=1 boundaries */
   double max_pressure;
   size_t active_boundary;  /* boundary particles near fluid in the last evaluation */
+  /* the terrain that holds: particles put back on it in the last step, and
+   * in all (particle-steps) and the steps that needed it */
+  double terrain_held, terrain_held_total;
+  long terrain_held_steps;
   /* pairing: the share of the fluid closer than dp/4 to a fluid neighbour,
    * and the particle (its row) with the closest neighbour, at that distance */
   double paired_share, closest_pair_m;

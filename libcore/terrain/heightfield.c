@@ -1,14 +1,12 @@
-/* The terrain of a boundary file as a height function for seeding:
- * /terrain/elevation (3D, bilinear between cell centres) or
- * /terrain/profile (2D, linear between samples). */
+/* The terrain of a pipeline file as a height function (lsph/heightfield.h). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "seed_internal.h"
+#include "lsph/heightfield.h"
 
-void seed_terrain_free(seed_terrain *t) {
+void lsph_heightfield_free(lsph_heightfield *t) {
   free(t->crs_wkt);
   lsph_grid_free(&t->elev);
   free(t->s);
@@ -32,7 +30,7 @@ static int read_profile_column(lsph_file *f, const char *name, double **v, size_
   return LSPH_OK;
 }
 
-int seed_terrain_load(lsph_file *f, seed_terrain *t, lsph_error *e) {
+int lsph_heightfield_load(lsph_file *f, lsph_heightfield *t, lsph_error *e) {
   memset(t, 0, sizeof *t);
   t->name = lsph_file_name(f);
   lsph_meta m;
@@ -45,12 +43,12 @@ int seed_terrain_load(lsph_file *f, seed_terrain *t, lsph_error *e) {
   if (t->dim == 3) {
     if ((st = lsph_file_require(f, "/terrain/elevation", "a 3D boundary file", e)) ||
         (st = lsph_file_read_grid(f, "/terrain/elevation", &t->elev, e))) {
-      seed_terrain_free(t);
+      lsph_heightfield_free(t);
       return st;
     }
     if (t->elev.gt[2] != 0 || t->elev.gt[4] != 0 || !(t->elev.gt[1] > 0) ||
         !(t->elev.gt[5] < 0)) {
-      seed_terrain_free(t);
+      lsph_heightfield_free(t);
       return lsph_fail(e, LSPH_EDATA, "%s: /terrain/elevation is not a north-up grid",
                        lsph_file_name(f));
     }
@@ -61,17 +59,17 @@ int seed_terrain_load(lsph_file *f, seed_terrain *t, lsph_error *e) {
       (st = read_profile_column(f, "z", &t->z, &t->np, e)) ||
       (st = read_profile_column(f, "x", &t->x, &t->np, e)) ||
       (st = read_profile_column(f, "y", &t->y, &t->np, e))) {
-    seed_terrain_free(t);
+    lsph_heightfield_free(t);
     return st;
   }
   if (t->np < 2) {
-    seed_terrain_free(t);
+    lsph_heightfield_free(t);
     return lsph_fail(e, LSPH_EDATA, "%s: /terrain/profile has fewer than 2 samples",
                      lsph_file_name(f));
   }
   for (size_t i = 1; i < t->np; i++)
     if (!(t->s[i] > t->s[i - 1])) {
-      seed_terrain_free(t);
+      lsph_heightfield_free(t);
       return lsph_fail(e, LSPH_EDATA,
                        "%s: /terrain/profile/s does not increase (sample %zu)",
                        lsph_file_name(f), i);
@@ -81,7 +79,7 @@ int seed_terrain_load(lsph_file *f, seed_terrain *t, lsph_error *e) {
 
 /* Segment of the profile holding s: index a with s[a] <= s <= s[a+1];
  * -1 outside. */
-static long profile_segment(const seed_terrain *t, double s) {
+static long profile_segment(const lsph_heightfield *t, double s) {
   if (!(s >= t->s[0] && s <= t->s[t->np - 1])) return -1;
   size_t lo = 0, hi = t->np - 1;
   while (hi - lo > 1) {
@@ -92,42 +90,61 @@ static long profile_segment(const seed_terrain *t, double s) {
   return (long)lo;
 }
 
-static double profile_lerp(const seed_terrain *t, const double *v, double s) {
+static double profile_lerp(const lsph_heightfield *t, const double *v, double s) {
   long a = profile_segment(t, s);
   if (a < 0) return NAN;
   double u = (s - t->s[a]) / (t->s[a + 1] - t->s[a]);
   return v[a] + u * (v[a + 1] - v[a]);
 }
 
-double seed_terrain_z(const seed_terrain *t, double x, double y) {
+double lsph_heightfield_z(const lsph_heightfield *t, double x, double y) {
   if (t->dim == 2) return profile_lerp(t, t->z, x) - t->origin[2];
   return lsph_grid_sample(&t->elev, x + t->origin[0], y + t->origin[1]) - t->origin[2];
 }
 
-double seed_terrain_nz(const seed_terrain *t, double x, double y) {
+/* The terrain's slope (dz/dx, dz/dy) at local (x, y) (2D: dz/ds, 0); -1
+ * off the terrain. 3D: central differences over one cell of the bilinear
+ * surface (one-sided at its edge). */
+static int slope(const lsph_heightfield *t, double x, double y, double g[2]) {
   if (t->dim == 2) {
     long a = profile_segment(t, x);
-    if (a < 0) return NAN;
-    double g = (t->z[a + 1] - t->z[a]) / (t->s[a + 1] - t->s[a]);
-    return 1.0 / sqrt(1.0 + g * g);
+    if (a < 0) return -1;
+    g[0] = (t->z[a + 1] - t->z[a]) / (t->s[a + 1] - t->s[a]);
+    g[1] = 0;
+    return 0;
   }
-  double z0 = seed_terrain_z(t, x, y);
-  if (isnan(z0)) return NAN;
+  double z0 = lsph_heightfield_z(t, x, y);
+  if (isnan(z0)) return -1;
   double hx = t->elev.gt[1], hy = -t->elev.gt[5];
-  double g[2];
   for (int d = 0; d < 2; d++) {
     double h = d ? hy : hx;
-    double zp = d ? seed_terrain_z(t, x, y + h) : seed_terrain_z(t, x + h, y);
-    double zm = d ? seed_terrain_z(t, x, y - h) : seed_terrain_z(t, x - h, y);
+    double zp = d ? lsph_heightfield_z(t, x, y + h) : lsph_heightfield_z(t, x + h, y);
+    double zm = d ? lsph_heightfield_z(t, x, y - h) : lsph_heightfield_z(t, x - h, y);
     if (!isnan(zp) && !isnan(zm)) g[d] = (zp - zm) / (2 * h);
     else if (!isnan(zp)) g[d] = (zp - z0) / h;
     else if (!isnan(zm)) g[d] = (z0 - zm) / h;
     else g[d] = 0;
   }
+  return 0;
+}
+
+double lsph_heightfield_nz(const lsph_heightfield *t, double x, double y) {
+  double g[2];
+  if (slope(t, x, y, g)) return NAN;
   return 1.0 / sqrt(1.0 + g[0] * g[0] + g[1] * g[1]);
 }
 
-void seed_terrain_crs_xy(const seed_terrain *t, double x, double y, double *cx,
+int lsph_heightfield_normal(const lsph_heightfield *t, double x, double y, double n[3]) {
+  double g[2];
+  if (slope(t, x, y, g)) return -1;
+  double r = 1.0 / sqrt(1.0 + g[0] * g[0] + g[1] * g[1]);
+  n[0] = -g[0] * r;
+  n[1] = -g[1] * r;
+  n[2] = r;
+  return 0;
+}
+
+void lsph_heightfield_crs_xy(const lsph_heightfield *t, double x, double y, double *cx,
                          double *cy) {
   if (t->dim == 2) {
     *cx = profile_lerp(t, t->x, x);
