@@ -344,8 +344,9 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
       held_told = 1;
       lsph_logf(lg, LSPH_LOG_WARN,
                 "the terrain held %.0f particles (%.2g%% of the fluid) in the step to t = %.6g s: "
-                "the DEM is rougher than dp = %g m resolves there (a finer spacing, or a DEM "
-                "resampled to about dp, docs/solver.md \"Terrain that holds\")",
+                "they had gone below the DEM's surface (terrain rougher than dp = %g m "
+                "resolves, or a heavy mass pressing its first row into the ground; a finer "
+                "spacing says whether it matters: docs/solver.md \"Terrain that holds\")",
                 st.terrain_held, 100.0 * st.terrain_held / (double)s->f.n, s->time, r.dp);
     }
     if (st.kinetic_energy > r.k.peak_ke) r.k.peak_ke = st.kinetic_energy;

@@ -6,8 +6,12 @@
  * docs/stability.md), so after every step a fluid particle whose centre
  * lies below the surface is put back on it, along the vertical, and loses
  * the part of its velocity that points into the terrain (along the
- * surface's upward normal n: v -= min(v.n, 0) n); its tangential motion
- * stays with the wall's friction law. The particles so held are counted
+ * surface's upward normal n: v -= min(v.n, 0) n); that normal impulse
+ * comes with Coulomb's friction, the tangential speed reduced by at most
+ * tan(phi_b) times the normal speed taken away (phi_b the basal friction
+ * angle, the material's phi unless given; none with --free-slip), so that
+ * the support the hold gives the mass has the friction the wall's would
+ * have. The particles so held are counted
  * (the series' terrain_held, the run's totals), so that a user sees when the
  * terrain was too rough for the spacing. Obstacles and walls are not height
  * functions and keep the wall condition alone; particles off the terrain's
@@ -22,6 +26,7 @@ void sph_terrain_hold(lsph_sim *s) {
   const lsph_heightfield *t = s->terrain;
   if (!t) return;
   sph_fluid_state *f = &s->f;
+  const int slip = s->c.free_slip;
   size_t held = 0;
 #pragma omp parallel for schedule(static) reduction(+ : held)
   for (size_t i = 0; i < f->n; i++) {
@@ -36,6 +41,14 @@ void sph_terrain_hold(lsph_sim *s) {
       f->vx[i] -= vn * n[0];
       f->vy[i] -= vn * n[1];
       f->vz[i] -= vn * n[2];
+      /* Coulomb friction on the impulse: the tangential speed drops by at
+       * most tan(phi_b) times the normal speed taken away */
+      double vt = sqrt(f->vx[i] * f->vx[i] + f->vy[i] * f->vy[i] + f->vz[i] * f->vz[i]);
+      double dv = -vn * (slip ? 0.0 : s->mat[f->mat[i]].tan_phi_basal);
+      double r = vt > dv ? 1.0 - dv / vt : 0.0;
+      f->vx[i] *= r;
+      f->vy[i] *= r;
+      f->vz[i] *= r;
     }
     held++;
   }

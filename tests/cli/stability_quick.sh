@@ -7,8 +7,10 @@
 #    of 2.8 with the default integrator, pec, and of 4 with pc);
 #  - rheology: plain Bingham with a shear-rate floor of 1e-9 is stopped by
 #    the time-step collapse guard, the Cross model (mu0 = 1e3 mu_B) completes;
-#  - terrain: one boundary layer leaks on the 40 degree slope (smooth and
-#    rough), three hold there;
+#  - terrain: with the terrain hold (docs/solver.md, "Terrain that holds")
+#    every slope completes, one boundary layer and three, 40 and 80 degrees,
+#    smooth and rough (without it one layer leaks on the 40 degree slopes
+#    and the 80 degree slope at one layer, docs/stability.md);
 #  - pairing: Wendland C2 at h = 1.3 dp leaves no particle of the resting
 #    tank closer than dp/2 to a neighbour;
 #  - the report (with its margins table) and the six charts are written.
@@ -42,8 +44,8 @@ check "rheology: the Cross model (mu0 = 1e3 mu_B) completes" \
   "[ \$(rows '$rh' '\$c[\"model\"] == \"cross\" && \$c[\"parameter\"] == \"1e3\" && \$c[\"outcome\"] == \"completed\"') -eq 1 ]"
 
 tr=$T/st/terrain.csv
-check "terrain: one boundary layer leaks on the 40 degree slopes" \
-  "[ \$(rows '$tr' '\$c[\"angle_deg\"] == 40 && \$c[\"layers\"] == 1 && \$c[\"cause\"] == \"ground\"') -ge 3 ] && [ \$(rows '$tr' '\$c[\"angle_deg\"] == 40 && \$c[\"layers\"] == 1 && \$c[\"cause\"] != \"ground\"') -eq 0 ]"
+check "terrain: one boundary layer holds on the 40 and 80 degree slopes (the terrain hold)" \
+  "[ \$(rows '$tr' '\$c[\"layers\"] == 1 && \$c[\"outcome\"] == \"completed\"') -ge 5 ] && [ \$(rows '$tr' '\$c[\"layers\"] == 1 && \$c[\"outcome\"] != \"completed\"') -eq 0 ]"
 check "terrain: three layers hold on the 40 degree slopes, smooth and rough" \
   "[ \$(rows '$tr' '\$c[\"angle_deg\"] == 40 && \$c[\"layers\"] == 3 && \$c[\"outcome\"] == \"completed\"') -ge 3 ] && [ \$(rows '$tr' '\$c[\"angle_deg\"] == 40 && \$c[\"layers\"] == 3 && \$c[\"outcome\"] != \"completed\"') -eq 0 ]"
 
