@@ -512,11 +512,16 @@ void sph_fluid_rates(lsph_sim *s) {
                                   0.5 * (ci + sph_eos_sound(rb, b->rho0[j], c0)), 0.5 * (ri + rb))
                             : 0.0;
       double coef = mb * (Pi + b->p[j] / (rb * rb) + Pib);
+      const double a0[3] = {acc[0], acc[1], acc[2]};
       acc[0] -= coef * gw[0];
       acc[1] -= coef * gw[1];
       acc[2] -= coef * gw[2];
-      if (plastic) { /* the pressure part and the normals, for the friction bound */
-        for (int d = 0; d < 3; d++) wp[d] -= coef * gw[d];
+      if (plastic) {
+        /* the pressure part and the normals, for the friction bound: as the
+         * change of acc, so that the compiler shares no product with it
+         * (a shared coef * gw would no longer be fused into acc's update,
+         * and the other models' sums would change in their last bits) */
+        for (int d = 0; d < 3; d++) wp[d] += acc[d] - a0[d];
         wn[0] -= b->nx[j] * F, wn[1] -= b->ny[j] * F, wn[2] -= b->nz[j] * F;
       }
       if (plastic && wall_shear && b->friction[j]) {
