@@ -20,17 +20,15 @@ export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
 cd "$T" || exit 1
 # the plane: z = 1000 - tan(35) x over 60 m x 24 m of 1 m cells, UTM 32N
 "$PY" - <<'PY' || fail=1
+import os, sys
 import numpy as np
-from osgeo import gdal, osr
+sys.path.insert(0, os.path.join(os.environ["LSPH_SOURCE"], "tests", "cli"))
+from synthetic_dem import write_geotiff
 nx, ny, d = 60, 24, 1.0
 x0, y0 = 500000.0, 5200024.0
 x = x0 + (np.arange(nx) + 0.5) * d
-z = np.tile(1000.0 - np.tan(np.radians(35)) * (x - x0), (ny, 1))
-ds = gdal.GetDriverByName("GTiff").Create("plane.tif", nx, ny, 1, gdal.GDT_Float64)
-ds.SetGeoTransform((x0, d, 0, y0, 0, -d))
-s = osr.SpatialReference(); s.ImportFromEPSG(32632); ds.SetProjection(s.ExportToWkt())
-ds.GetRasterBand(1).WriteArray(z)
-ds = None
+write_geotiff("plane.tif", np.tile(1000.0 - np.tan(np.radians(35)) * (x - x0), (ny, 1)),
+              x0, y0, d)
 PY
 cat > release.geojson <<'GJ'
 {"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32632"}},

@@ -22,8 +22,10 @@ PY=/usr/bin/python3
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
 cd "$T" || exit 1
 "$PY" - <<'PY' || fail=1
+import os, sys
 import numpy as np
-from osgeo import gdal, osr
+sys.path.insert(0, os.path.join(os.environ["LSPH_SOURCE"], "tests", "cli"))
+from synthetic_dem import write_geotiff
 d, nx, ny = 2.0, 120, 90
 x0, y0 = 500000.0, 5200000.0 + ny * d
 xc = x0 + (np.arange(nx) + 0.5) * d
@@ -40,11 +42,7 @@ pick = (rng.random(z.shape) < 0.1) & (X > 70.0)
 z = z + pick * rng.choice([-6.0, 6.0], size=z.shape)
 dems["spiky"] = z
 for name, z in dems.items():
-    ds = gdal.GetDriverByName("GTiff").Create(name + ".tif", nx, ny, 1, gdal.GDT_Float64)
-    ds.SetGeoTransform((x0, d, 0, y0, 0, -d))
-    s = osr.SpatialReference(); s.ImportFromEPSG(32632); ds.SetProjection(s.ExportToWkt())
-    ds.GetRasterBand(1).WriteArray(z)
-    ds = None
+    write_geotiff(name + ".tif", z, x0, y0, d)
 PY
 cat > release.geojson <<'GJ'
 {"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32632"}},
