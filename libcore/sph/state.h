@@ -112,6 +112,7 @@ struct lsph_sim {
    * particles it held in the last step, and in all: particle-steps and
    * steps with one or more */
   lsph_heightfield *terrain;
+  int terrain_slip;         /* no terrain particle carries friction */
   size_t terrain_held;
   double terrain_held_total;
   long terrain_held_steps;

@@ -9,7 +9,8 @@
  * surface's upward normal n: v -= min(v.n, 0) n); that normal impulse
  * comes with Coulomb's friction, the tangential speed reduced by at most
  * tan(phi_b) times the normal speed taken away (phi_b the basal friction
- * angle, the material's phi unless given; none with --free-slip), so that
+ * angle, the material's phi unless given; none with --free-slip, or when
+ * no terrain particle carries friction: lsph-dem2bnd --free-slip), so that
  * the support the hold gives the mass has the friction the wall's would
  * have. The particles so held are counted
  * (the series' terrain_held, the run's totals), so that a user sees when the
@@ -26,7 +27,7 @@ void sph_terrain_hold(lsph_sim *s) {
   const lsph_heightfield *t = s->terrain;
   if (!t) return;
   sph_fluid_state *f = &s->f;
-  const int slip = s->c.free_slip;
+  const int slip = s->c.free_slip || s->terrain_slip;
   size_t held = 0;
 #pragma omp parallel for schedule(static) reduction(+ : held)
   for (size_t i = 0; i < f->n; i++) {
@@ -69,5 +70,12 @@ int lsph_sim_set_terrain(lsph_sim *s, lsph_heightfield *t) {
   s->terrain = malloc(sizeof *s->terrain);
   if (!s->terrain) return LSPH_ENOMEM;
   *s->terrain = *t; /* the sim owns it from now on */
+  /* a free-slip terrain (lsph-dem2bnd --free-slip): no friction on the hold */
+  s->terrain_slip = 1;
+  for (size_t j = 0; j < s->b.n; j++)
+    if (s->b.kind[j] == LSPH_BND_TERRAIN && s->b.friction[j]) {
+      s->terrain_slip = 0;
+      break;
+    }
   return LSPH_OK;
 }
