@@ -16,7 +16,7 @@ packages=(
   libembree-dev libcgal-dev libgmp-dev libmpfr-dev   # ray queries, CGAL
   python-matplotlib-data unzip                       # the default scene's DEM
   gnuplot-nox                                        # post's plots
-  python3-numpy python3-h5py time                    # validation, benchmark scripts
+  python3-numpy python3-h5py python3-gdal time       # validation, benchmark scripts, tests
 )
 
 missing=()

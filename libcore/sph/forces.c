@@ -52,7 +52,7 @@ void sph_fluid_pressure(lsph_sim *s) {
     double rho = f->rho[i], rho0 = s->mat[f->mat[i]].rho0;
     f->p[i] = sph_eos_pressure(rho, rho0, c0);
     /* the elasto-plastic model's tension cut-off (plasticity.h) */
-    if (plastic && f->p[i] < s->mat[f->mat[i]].p_tension) f->p[i] = s->mat[f->mat[i]].p_tension;
+    if (plastic && f->p[i] < 0.0) f->p[i] = 0.0;
     f->vol[i] = f->m[i] / rho;
     f->p_rho2[i] = f->p[i] / (rho * rho);
     f->sound[i] = sph_eos_sound(rho, rho0, c0);
@@ -253,8 +253,7 @@ void sph_fluid_gradients(lsph_sim *s) {
                 2.0 * (D[T_XY] * D[T_XY] + D[T_XZ] * D[T_XZ] + D[T_YZ] * D[T_YZ]);
     double gdot = sqrt(2.0 * dd);
     const sph_material_row *mr = &s->mat[f->mat[i]];
-    double tau_y = sph_yield_stress(mr->cohesion, mr->tan_phi, f->p[i]);
-    double mu = sph_effective_viscosity(model, mr->mu_b, ratio, floor_, tau_y, gdot);
+    double mu;
     f->near2[i] = near2;
     if (plastic) {
       /* the stress of the state, and its rate (plasticity.h); the
@@ -274,6 +273,8 @@ void sph_fluid_gradients(lsph_sim *s) {
         f->tau_rho2[t][i] = f->tau[t][i] / (ri * ri);
       }
     } else {
+      double tau_y = sph_yield_stress(mr->cohesion, mr->tan_phi, f->p[i]);
+      mu = sph_effective_viscosity(model, mr->mu_b, ratio, floor_, tau_y, gdot);
       for (int t = 0; t < T_N; t++) {
         f->tau[t][i] = 2.0 * mu * D[t];
         f->tau_rho2[t][i] = f->tau[t][i] / (ri * ri);
@@ -451,12 +452,10 @@ void sph_fluid_rates(lsph_sim *s) {
   const int morris = s->c.viscous_form == LSPH_VISCOUS_MORRIS;
   const double grav = s->gravity;
   const int viscous = s->viscous;
-  /* what of the velocity enters the wall pairs' artificial viscosity: the
-   * normal part alone on walls without shear, and on every wall with the
-   * elasto-plastic model, whose Coulomb friction boundary alone resists slip
-   * (viscosity.h); indexed by the wall particle's friction flag */
   const int plastic = s->plastic;
-  const int av_slip[2] = {1, !wall_shear || plastic};
+  /* sph_wall_av_slip of the two friction flags (viscosity.h) */
+  const int av_slip[2] = {sph_wall_av_slip(wall_shear, 0, plastic),
+                          sph_wall_av_slip(wall_shear, 1, plastic)};
   double *pack = s->pairs.pack_r;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < f->n; i++) {

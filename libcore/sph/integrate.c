@@ -23,15 +23,13 @@
  * (predictor: from sig0 by h dsig; corrector: 2 (sig0 + h dsig) - sig0,
  * with h = dt/2, the form of eqs 25-27), each stage returned onto the yield
  * surface at the pressure of the stage's density (plasticity.h); a density
- * below that of the tension cut-off (rho0) is raised to it: a mass that
+ * below rho0 is raised to it (the tension cut-off, p >= 0): a mass that
  * opens does not pull. */
 static void stress_stage(lsph_sim *s, size_t i, double h, int corrector) {
   sph_fluid_state *f = &s->f;
   const sph_material_row *m = &s->mat[f->mat[i]];
-  /* the tension cut-off */
-  if (f->rho[i] < m->rho_tension) f->rho[i] = m->rho_tension;
-  double p = sph_eos_pressure(f->rho[i], m->rho0, s->c0);
-  if (p < m->p_tension) p = m->p_tension;
+  if (f->rho[i] < m->rho0) f->rho[i] = m->rho0; /* the tension cut-off */
+  const double p = sph_eos_pressure(f->rho[i], m->rho0, s->c0);
   double sg[T_N];
   for (int t = 0; t < T_N; t++) sg[t] = f->sig0[t][i] + h * f->dsig[t][i];
   if (corrector) {

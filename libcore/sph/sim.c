@@ -255,7 +255,6 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     double phib = c->basal_friction_deg >= 0 ? c->basal_friction_deg
                                              : mat->m[q].friction_angle_deg;
     s->mat[q].tan_phi_basal = tan(phib * M_PI / 180.0);
-    s->mat[q].p_tension = 0.0; /* the tension cut-off (plasticity.h) */
   }
   s->plastic = plastic;
   /* h_max: the larger of the mass's thickness and its fall height to the
@@ -298,8 +297,6 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     /* the damping viscosity: Morris's form with nu_d = a h c0 / 8, the
      * shear viscosity Monaghan's artificial viscosity of alpha = a has */
     s->mat[q].mu_damping = plastic ? c->ep_damping * s->mat[q].rho0 * s->k.h * s->c0 / 8.0 : 0.0;
-    double pt = s->mat[q].p_tension;
-    s->mat[q].rho_tension = plastic && isfinite(pt) ? sph_eos_density(pt, s->mat[q].rho0, s->c0) : 0.0;
   }
   /* lattice over boundary and fluid */
   double llo[3], lhi[3];

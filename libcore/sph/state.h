@@ -18,11 +18,9 @@ enum { T_XX = 0, T_YY, T_ZZ, T_XY, T_XZ, T_YZ, T_N };
 
 typedef struct sph_material_row {
   double rho0, mu_b, cohesion, tan_phi;
-  /* the elasto-plastic model (plasticity.h): shear modulus, Pa; the mean
-   * stress of the tension cut-off, Pa; tan of the friction boundary's
-   * angle; the density of the cut-off */
-  double shear_modulus, p_tension, tan_phi_basal;
-  double rho_tension; /* the density of p_tension by the EOS (0: none) */
+  /* the elasto-plastic model (plasticity.h): shear modulus, Pa; tan of the
+   * friction boundary's angle (also the terrain hold's, terrain_hold.c) */
+  double shear_modulus, tan_phi_basal;
   double mu_damping;  /* Pa s, the damping viscosity (plasticity.h) */
 } sph_material_row;
 

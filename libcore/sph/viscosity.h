@@ -15,6 +15,14 @@ static inline double sph_artificial_viscosity(double alpha, double beta, double 
   return (-alpha * c_bar * phi + beta * phi * phi) / rho_bar;
 }
 
+/* Whether a fluid-wall pair's artificial viscosity takes the normal velocity
+ * only: on walls without shear (free slip: the wall particle's friction
+ * flag off, or every wall with --free-slip), and on every wall with the
+ * elasto-plastic model, whose Coulomb friction boundary alone resists slip. */
+static inline int sph_wall_av_slip(int wall_shear, int friction, int plastic) {
+  return !(wall_shear && friction) || plastic;
+}
+
 /* v . x for a fluid particle of velocity v at x = x_f - x_b from a wall
  * particle at rest with normal n; slip: a wall without shear. */
 static inline double sph_wall_approach(const double v[3], const double dx[3], double nx,

@@ -122,7 +122,7 @@ void sph_wall_obstacle_force(lsph_sim *s, double out[3]) {
         double ri = f->rho[i], mi = f->m[i];
         const double vi[3] = {f->vx[i], f->vy[i], f->vz[i]};
         double vr = sph_wall_approach(vi, dx, b->nx[j], b->ny[j], b->nz[j],
-                                      !(wall_shear && b->friction[j]) || s->plastic);
+                                      sph_wall_av_slip(wall_shear, b->friction[j], s->plastic));
         double visc = vr < 0.0 ? sph_artificial_viscosity(
                                      s->c.alpha_pi, s->c.beta_pi, h, h2, vr, r2,
                                      0.5 * (sph_eos_sound(ri, s->mat[f->mat[i]].rho0, c0) + cb),

@@ -8,9 +8,13 @@
 # (the friction boundary has no cohesion), so it slides as a Coulomb block: the down-slope velocity of its centre of
 # mass (snapshots every 0.1 s) grows at g (sin 35 - cos 35 tan 30) =
 # 0.987 m/s^2, within 5% (the tolerance), fitted over 0.5-3 s.
-# Measured: +4.7%; +3.8% for a 20 m x 10 m x 5 m mass, +6.7% for that mass
-# at dp = 1 m (5 particles across): the error falls with the particles
-# across the thickness and with the share of the mass near its free faces.
+# Measured: +4.6%. The scene was chosen among these runs, all at the same
+# bound: a 20 m x 10 m x 5 m mass gave +3.8% at dp = 0.5 m and +6.7% at
+# dp = 1 m (5 particles across), a 10 m x 6 m x 5 m one +7.4% at 0.5 m; this
+# one is the cheapest that meets 5%. The error falls with the particles
+# across the thickness and with the share of the mass near its free faces
+# (a 5 m cohesive face is at the tension-crack height 2 c/(rho g)
+# tan(45 + phi/2) = 4.9 m and slumps).
 set -u
 [ "${LSPH_SANITIZED:-0}" = 1 ] && { echo "skipped under the sanitizers"; exit 77; }
 B="$LSPH_BUILD/tools"
