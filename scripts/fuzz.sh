@@ -2,19 +2,34 @@
 # Fuzz the readers of untrusted input with libFuzzer (clang), for a bounded
 # time per target; not part of the default suite (docs/bad-input.md).
 #
-#   scripts/fuzz.sh [SECONDS] [TARGET...]
+#   scripts/fuzz.sh [--parallel] [--keep-going] [SECONDS] [TARGET...]
 #
+# --parallel runs the targets at the same time (each its SECONDS), not one
+# after the other. --keep-going runs libFuzzer in fork mode and goes on
+# after a finding (-ignore_crashes, -ignore_ooms, -ignore_timeouts), so that
+# one run collects every finding of its time; each is still written to
+# crashes/ and still makes the exit status 1.
 # SECONDS per target (default 60). Targets (tests/fuzz/fuzz_*.c):
 #   pipefile     lsph_file_load and every reader of the pipeline file
 #   options      the shared option parsers (numbers, integers, lists)
 #   text_inputs  material presets and surface meshes (.obj, .stl, .ply)
 # Installs clang when missing (as root or through sudo). Builds in
 # build-fuzz/ (LSPH_FUZZ_DIR), keeps each target's corpus there, and writes
-# what crashes, leaks memory without bound or hangs to build-fuzz/crashes/.
+# what crashes, leaks memory without bound or hangs to
+# build-fuzz/crashes/TARGET/.
 # Exit status 1 when anything was found: copy a crashing pipeline file to
 # tests/data/bad/ so that the corpus tests replay it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+parallel=0
+keep_going=0
+while [ $# -gt 0 ]; do
+  case $1 in
+    --parallel) parallel=1; shift ;;
+    --keep-going) keep_going=1; shift ;;
+    *) break ;;
+  esac
+done
 secs=${1:-60}
 shift || true
 targets=("$@")
@@ -85,35 +100,57 @@ printf '\002solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\
 printf '\003ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' \
   > "$seeds/text_inputs/tri.ply"
 
-found=0
 for t in "${targets[@]}"; do
   src=tests/fuzz/fuzz_$t.c
   [ -f "$src" ] || { say "no target $t"; exit 2; }
-  exe="$out/fuzz_$t"
   # shellcheck disable=SC2086
   clang $cflags -fsanitize=fuzzer -c "$src" -o "$out/obj/fuzz_$t.o"
-  # shellcheck disable=SC2086
-  # the option parsers exit(2) on a usage error: in the target's child
-  # process that must be a plain _exit, not libFuzzer's exit handler
+  # the option parsers exit(2) on a usage error: the target wraps exit to
+  # return to the fuzzer instead of ending its process
   wrap=""
   [ "$t" = options ] && wrap="-Wl,--wrap=exit"
   # shellcheck disable=SC2086
-  clang++ $san -fsanitize=fuzzer $wrap "$out/obj/fuzz_$t.o" "${objs[@]}" $libs -fopenmp -o "$exe"
-  mkdir -p "$out/corpus/$t"
+  clang++ $san -fsanitize=fuzzer $wrap "$out/obj/fuzz_$t.o" "${objs[@]}" $libs -fopenmp \
+    -o "$out/fuzz_$t"
+done
+
+mode=()
+[ "$keep_going" -eq 1 ] && mode=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
+fuzz_one() {
+  local t=$1
+  mkdir -p "$out/corpus/$t" "$out/crashes/$t"
+  local maxlen
   maxlen=$(find "$seeds/$t" -type f -printf '%s\n' | sort -n | tail -1)
   say "$t: ${secs} s"
-  before=$(ls "$out/crashes" | wc -l)
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    "$exe" "$out/corpus/$t" "$seeds/$t" -max_total_time="$secs" -timeout=20 \
+    "$out/fuzz_$t" "$out/corpus/$t" "$seeds/$t" -max_total_time="$secs" -timeout=20 \
       -rss_limit_mb=2048 -max_len="$((maxlen + 1024))" -print_final_stats=1 \
-      -artifact_prefix="$out/crashes/$t-" 2> "$out/$t.log" || true
-  tail -n 12 "$out/$t.log" | grep -E 'stat::number_of_executed_units|SUMMARY|ERROR' >&2 || true
-  after=$(ls "$out/crashes" | wc -l)
-  if [ "$after" -gt "$before" ]; then
-    say "$t: $((after - before)) finding(s) in $out/crashes (log: $out/$t.log)"
+      "${mode[@]}" -artifact_prefix="$out/crashes/$t/" > "$out/$t.out" 2> "$out/$t.log" || true
+  grep -E 'stat::number_of_executed_units|cov: ' "$out/$t.log" | tail -n 2 | sed "s/^/$t: /" >&2 || true
+}
+# findings are counted per target directory, so that runs at the same time
+# do not see each other's
+before=()
+for t in "${targets[@]}"; do
+  mkdir -p "$out/crashes/$t"
+  before+=("$(find "$out/crashes/$t" -type f | wc -l)")
+done
+if [ "$parallel" -eq 1 ]; then
+  for t in "${targets[@]}"; do fuzz_one "$t" & done
+  wait
+else
+  for t in "${targets[@]}"; do fuzz_one "$t"; done
+fi
+found=0
+i=0
+for t in "${targets[@]}"; do
+  after=$(find "$out/crashes/$t" -type f | wc -l)
+  if [ "$after" -gt "${before[$i]}" ]; then
+    say "$t: $((after - before[i])) finding(s) in $out/crashes/$t (log: $out/$t.log)"
     found=1
   fi
+  i=$((i + 1))
 done
 [ "$found" -eq 0 ] && say "nothing found" || say "findings in $out/crashes"
 exit "$found"
