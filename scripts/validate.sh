@@ -24,8 +24,9 @@ usage() {
   echo "  --build DIR   build directory with tools/ (default \$LSPH_BUILD or build)" >&2
   echo "  --threads N   OpenMP threads per run (default 2)" >&2
   echo "  --run-options OPTS  more lsph-run options for every run (e.g. '--integrator pec')" >&2
-  echo "  --update-doc  write the generated table into docs/validation.md and the" >&2
-  echo "                charts to docs/img/validation-*.png" >&2
+  echo "  --update-doc  write the generated table into docs/validation.md, the" >&2
+  echo "                charts to docs/img/validation-*.png and the dry run's" >&2
+  echo "                accuracy table to libcore/sph/accuracy_table.h" >&2
   echo "  --report-only no runs: tables and charts again from DIR/results.csv" >&2
 }
 
@@ -350,6 +351,9 @@ if ((update_doc)); then
   cp "$out"/validation-*.png "$src/docs/img/"
   "$py" "$src/scripts/validation/summarise.py" "$csv" "$out" "${elapsed_arg[@]}" \
     --doc "$src/docs/validation.md"
+  # the dry run's accuracy table, from the same rows (tests/unit/test_accuracy.c
+  # checks the two agree; rebuild for lsph-run to use it)
+  "$py" "$src/scripts/validation/accuracy_table.py" "$csv" "$src/libcore/sph/accuracy_table.h"
 fi
 echo "validate: $out/results.csv, $out/summary.md, $out/validation-*.png ($(($(date +%s) - start)) s)" >&2
 # Exit status from the finest default runs (summarise.py writes the verdict).

@@ -1,9 +1,11 @@
-/* The ladder's accuracy table (lsph/accuracy.h): the bound at a resolution
- * is the worst error of the table's columns at that or any finer resolution,
- * log-log between each column's spacings, none outside the table; the
- * coarsest resolution that meets a target; and the particles across a
- * release, on a column on a floor, on a slab laid along a slope and on
- * vertical columns on a slope (the way lsph-seed fills a release). */
+/* The ladder's accuracy table (lsph/accuracy.h): its rows against
+ * docs/validation.md's generated results table (both written from the
+ * ladder's results.csv); the bound at a resolution is the worst error of
+ * the table's columns at that or any finer resolution, log-log between each
+ * column's spacings, none outside the table; the coarsest resolution that
+ * meets a target; and the particles across a release, on a column on a
+ * floor, on a slab laid along a slope and on vertical columns on a slope
+ * (the way lsph-seed fills a release). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,12 +32,14 @@ static void check_table(void) {
   const lsph_accuracy_row *rows;
   size_t k = lsph_accuracy_table(&rows);
   CHECK(k == 9, "9 rows, got %zu", k);
-  /* the rows are docs/validation.md's: errors as printed there (3 digits) */
-  CHECK_CLOSE(row_error("column a=0.5", 4), 0.0183, 5e-5, "a=0.5 at 4");
-  CHECK_CLOSE(row_error("column a=0.5", 16), 0.100, 5e-4, "a=0.5 at 16");
-  CHECK_CLOSE(row_error("column a=1", 32), 0.00743, 5e-6, "a=1 at 32");
-  CHECK_CLOSE(row_error("column a=1.5", 48), 0.0280, 5e-5, "a=1.5 at 48");
   for (size_t i = 0; i < k; i++) {
+    /* a series' rows together, coarse to fine (the interpolation's order) */
+    if (i > 0 && !strcmp(rows[i].series, rows[i - 1].series))
+      CHECK(rows[i].particles > rows[i - 1].particles, "row %zu finer than row %zu", i, i - 1);
+    else
+      for (size_t j = 0; j < i; j++)
+        CHECK(strcmp(rows[j].series, rows[i].series), "row %zu: series %s split by another", i,
+              rows[i].series);
     const char *eq = strchr(rows[i].series, '=');
     double a = eq ? strtod(eq + 1, NULL) : NAN, h0 = a * 0.1; /* L0 = 0.1 m */
     CHECK(fabs(rows[i].particles * rows[i].dp / h0 - 1) < 1e-9 &&
@@ -46,6 +50,86 @@ static void check_table(void) {
   }
   CHECK(lsph_accuracy_coarsest_measured() == 4 && lsph_accuracy_finest_measured() == 48,
         "range 4 to 48");
+}
+
+/* the fields of a markdown table line "| a | b |", trimmed, cut in place;
+ * their count (0 for any other line) */
+static int split_row(char *line, char **field, int max) {
+  if (line[0] != '|') return 0;
+  int n = 0;
+  char *p = line + 1, *bar;
+  while (n < max && (bar = strchr(p, '|'))) {
+    *bar = 0;
+    while (*p == ' ') p++;
+    for (char *e = bar; e > p && e[-1] == ' ';) *--e = 0;
+    field[n++] = p;
+    p = bar + 1;
+  }
+  return n;
+}
+
+/* The table (libcore/sph/accuracy_table.h, generated) is docs/validation.md's:
+ * every row of the doc's generated results table of its kind (column, 2D,
+ * cubic/a=A with A <= 1.8, runout) is in the table, once, and every table
+ * row is in the doc, with the run-out and the reference the doc prints (3
+ * significant figures, as summarise.py writes them) and the error. */
+#define DOC_BEGIN "<!-- generated: begin -->"
+#define DOC_END "<!-- generated: end -->"
+static void check_doc(void) {
+  const lsph_accuracy_row *rows;
+  size_t k = lsph_accuracy_table(&rows);
+  const char *src = getenv("LSPH_SOURCE");
+  char path[1024];
+  snprintf(path, sizeof path, "%s/docs/validation.md", src ? src : ".");
+  FILE *f = fopen(path, "r");
+  CHECK(f != NULL, "%s: cannot read (LSPH_SOURCE: the source tree)", path);
+  if (!f) return;
+  int found[64] = {0};
+  CHECK(k <= 64, "%zu rows", k);
+  char line[8192], buf[64];
+  int in = 0, done = 0, doc_rows = 0;
+  while (k <= 64 && fgets(line, sizeof line, f)) {
+    line[strcspn(line, "\n")] = 0;
+    if (!strcmp(line, DOC_BEGIN)) in = 1;
+    if (!strcmp(line, DOC_END)) done = in, in = 0;
+    /* | case | dim | dp (m) | options | metric | reference (source) | lsph | error | ... */
+    char *fl[16];
+    if (!in || split_row(line, fl, 16) < 8) continue;
+    if (strcmp(fl[0], "column") || strcmp(fl[1], "2D") || strcmp(fl[4], "runout") ||
+        strncmp(fl[3], "cubic/a=", 8))
+      continue;
+    char *end;
+    double a = strtod(fl[3] + 8, &end);
+    if (*end || !(a <= 1.8)) continue;
+    doc_rows++;
+    char series[64];
+    snprintf(series, sizeof series, "column a=%g", a);
+    size_t i = 0;
+    for (; i < k; i++) {
+      snprintf(buf, sizeof buf, "%.4g", rows[i].dp); /* the doc's dp */
+      if (!strcmp(rows[i].series, series) && !strcmp(buf, fl[2])) break;
+    }
+    CHECK(i < k, "the doc's %s at dp = %s is not in the table", fl[3], fl[2]);
+    if (i == k) continue;
+    found[i]++;
+    snprintf(buf, sizeof buf, "%.3g", rows[i].value);
+    CHECK(!strcmp(buf, fl[6]), "%s at dp = %s: run-out %.6g in the table (%s), %s in the doc",
+          fl[3], fl[2], rows[i].value, buf, fl[6]);
+    snprintf(buf, sizeof buf, "%.3g", rows[i].reference);
+    CHECK(!strncmp(fl[5], buf, strlen(buf)) && fl[5][strlen(buf)] == ':',
+          "%s at dp = %s: reference %s in the table, '%s' in the doc", fl[3], fl[2], buf, fl[5]);
+    /* the error to half a unit of the doc's third digit */
+    double e = lsph_accuracy_row_error(&rows[i]), de = strtod(fl[7], NULL);
+    double half = de > 0 ? 0.5 * pow(10, floor(log10(de)) - 2) : 0;
+    CHECK(fabs(e - de) <= half * (1 + 1e-9), "%s at dp = %s: error %.6g in the table, %s in the doc",
+          fl[3], fl[2], e, fl[7]);
+  }
+  fclose(f);
+  CHECK(done, "%s: no generated table (" DOC_BEGIN " ... " DOC_END ")", path);
+  CHECK(doc_rows > 0, "%s: no column runout rows in the generated table", path);
+  for (size_t i = 0; i < k && i < 64; i++)
+    CHECK(found[i] == 1, "the table's %s at dp = %g: %d times in the doc's table (%s)",
+          rows[i].series, rows[i].dp, found[i], path);
 }
 
 static void check_bound(void) {
@@ -184,6 +268,7 @@ static void check_particles_across(void) {
 
 int main(void) {
   check_table();
+  check_doc();
   check_bound();
   check_particles_for();
   check_particles_across();
