@@ -77,6 +77,16 @@ foreach name, script : cli_tests
     timeout: 600, depends: lsph_tool_targets)
 endforeach
 
+# Golden run files compared bit for bit (tests/cli/golden.sh): the build's
+# settings are part of what fixes the answers' last bits.
+golden_env = test_env
+golden_env.set('LSPH_BUILDTYPE', get_option('buildtype'))
+golden_env.set('LSPH_SANITIZE_OPTION', get_option('b_sanitize'))
+golden_env.set('LSPH_NATIVE', get_option('native') ? 'true' : 'false')
+golden_env.set('CC', meson.get_compiler('c').cmd_array()[0])
+test('golden', bash, args: [files('cli/golden.sh')], env: golden_env, suite: 'cli',
+  timeout: 600, depends: lsph_tool_targets)
+
 # The bad-input corpus (docs/bad-input.md): a maker of broken pipeline files
 # and one script per program, replaying tests/data/bad/ too.
 lsph_badfile = executable('lsph-badfile', 'fuzz/badfile.c', dependencies: lsph_dep)

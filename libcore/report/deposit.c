@@ -56,7 +56,9 @@ int post_deposit_compute(const post_run *run, double threshold, post_deposit *d,
 
   const double foot = dim == 2 ? dp : dp * dp; /* footprint area (length in 2D) */
   double vol_state = 0.0, vol_binned = 0.0;
-#pragma omp parallel for reduction(+ : vol_state, vol_binned) schedule(static)
+  /* one thread, in particle order: the sums (and each cell's thickness,
+   * summed over particles) then have the same bits on every run and any
+   * number of threads; the loop is cheap next to reading the file */
   for (size_t i = 0; i < s->n; i++) {
     double v = s->m[i] / s->rho[i];
     vol_state += v;
@@ -86,7 +88,6 @@ int post_deposit_compute(const post_run *run, double threshold, post_deposit *d,
         double a = overlap(xa, xb, left, left + cw) * fy; /* overlap area */
         if (a <= 0.0) continue;
         double share = v * a / foot;
-#pragma omp atomic
         t[(size_t)r * g->nx + c] += share / d->cell_area;
         vol_binned += share;
       }

@@ -56,17 +56,23 @@ size_t lsph_grid_count_nodata(const lsph_grid *g, const lsph_terrain_options *o)
 
 double lsph_terrain_estimate(const lsph_grid *g, const lsph_terrain_options *o,
                              double *surface_area) {
-  double area = 0.0;
   double ca = fabs(g->gt[1] * g->gt[5]);
-#pragma omp parallel for reduction(+ : area) schedule(dynamic, 16)
+  /* a sum per row, then the rows in order: the same bits on any number of
+   * threads */
+  double *row = calloc(g->ny > 0 ? (size_t)g->ny : 1, sizeof *row);
+  double area = 0.0;
+  if (!row) return NAN;
+#pragma omp parallel for schedule(dynamic, 16)
   for (int r = 0; r < g->ny; r++)
     for (int c = 0; c < g->nx; c++) {
       if (isnan(lsph_grid_at(g, c, r))) continue;
       double x = cell_x(g, c), y = cell_y(g, r), gr[2];
       if (!lsph_terrain_in_region(o, x, y)) continue;
       if (lsph_grid_gradient(g, x, y, gr)) continue;
-      area += ca * sqrt(1.0 + gr[0] * gr[0] + gr[1] * gr[1]);
+      row[r] += ca * sqrt(1.0 + gr[0] * gr[0] + gr[1] * gr[1]);
     }
+  for (int r = 0; r < g->ny; r++) area += row[r];
+  free(row);
   if (surface_area) *surface_area = area;
   double dp = o->spacing;
   return area / (dp * dp) * (o->layers > 0 ? o->layers : 1);
@@ -85,17 +91,23 @@ double lsph_memory_limit(void) {
 static double frame_angle(const lsph_grid *g) {
   double C = 0.0, S = 0.0, W = 0.0;
   double dx = g->gt[1], dy = g->gt[5];
-#pragma omp parallel for reduction(+ : C, S, W) schedule(static)
+  /* sums per row, then the rows in order: the same angle, to the last bit,
+   * on any number of threads */
+  double *row = calloc(3 * (g->ny > 0 ? (size_t)g->ny : 1), sizeof *row);
+  if (!row) return 0.0;
+#pragma omp parallel for schedule(static)
   for (int r = 1; r < g->ny - 1; r++)
     for (int c = 1; c < g->nx - 1; c++) {
       double a = (lsph_grid_at(g, c + 1, r) - lsph_grid_at(g, c - 1, r)) / (2 * dx);
       double b = (lsph_grid_at(g, c, r + 1) - lsph_grid_at(g, c, r - 1)) / (2 * dy);
       if (isnan(a) || isnan(b)) continue;
       double a2 = a * a, b2 = b * b;
-      C += (a2 - b2) * (a2 - b2) - 4.0 * a2 * b2;
-      S += 4.0 * a * b * (a2 - b2);
-      W += (a2 + b2) * (a2 + b2);
+      row[3 * r] += (a2 - b2) * (a2 - b2) - 4.0 * a2 * b2;
+      row[3 * r + 1] += 4.0 * a * b * (a2 - b2);
+      row[3 * r + 2] += (a2 + b2) * (a2 + b2);
     }
+  for (int r = 1; r < g->ny - 1; r++) C += row[3 * r], S += row[3 * r + 1], W += row[3 * r + 2];
+  free(row);
   if (!(W > 0.0) || hypot(C, S) < 1e-3 * W) return 0.0;
   double phi = 0.25 * atan2(S, C);
   if (fabs(phi) < 1e-12) phi = 0.0;
@@ -359,6 +371,7 @@ int lsph_boundary_from_grid(const lsph_grid *g, const lsph_terrain_options *o,
   /* refuse before allocating */
   double area = 0.0;
   double estimate = lsph_terrain_estimate(g, o, &area);
+  if (isnan(estimate)) return lsph_fail(e, LSPH_ENOMEM, "terrain: out of memory");
   double bpp = (double)lsph_boundary_bytes_per_particle();
   double limit = o->max_bytes > 0.0 ? o->max_bytes : lsph_memory_limit();
   /* the surface list (6 doubles per surface particle) lives beside it */
