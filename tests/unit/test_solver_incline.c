@@ -101,7 +101,16 @@ static void stop_go(int rheology) {
   run(rheology, 0, 0, &d_lo, &v_lo);
   printf("in %.2f s: phi 60 moves %.5f m, phi 0 %.5f m: ratio %.1f\n", tend, d_hi, d_lo,
          d_lo / fabs(d_hi));
-  CHECK(d_lo > 0.1, "weak mass slides (%.4f m)", d_lo);
+  if (rheology == LSPH_RHEO_ELASTOPLASTIC) {
+    /* at phi = 0 the basal friction angle (default phi) is 0 and the base
+     * has no cohesion: the block slides as a free body, 1/2 g sin(theta)
+     * t^2, within the 5% asked of the free-slip block */
+    double free_body = 0.5 * g * sin(theta * M_PI / 180) * tend * tend;
+    CHECK(fabs(d_lo / free_body - 1) <= 0.05, "phi 0 slides %.4f m, 1/2 g sin(theta) t^2 = %.4f m",
+          d_lo, free_body);
+  } else {
+    CHECK(d_lo > 0.1, "weak mass slides (%.4f m)", d_lo);
+  }
   CHECK(fabs(d_hi) * 20 <= d_lo, "strong mass moves 20x less: %.5f vs %.5f m (ratio %.1f)",
         d_hi, d_lo, d_lo / fabs(d_hi));
 }
