@@ -295,8 +295,11 @@ fi
 #      free slip, dp = 0.025, 0.0125, 0.00625.
 #    - The Coulomb block: a block whose bulk is stronger than its base (c = 5
 #      kPa, phi = 40) on the same plate with the basal friction angle 20:
-#      the rigid Coulomb block's g (sin 30 - cos 30 tan 20) = 1.813 m/s^2
-#      within 5% (the tolerance), the same spacings.
+#      the rigid Coulomb block's g (sin 30 - cos 30 tan 20) = 1.813 m/s^2,
+#      the same spacings. The ladder judges it, like every friction incline
+#      of measure.py, at 10%; the 5% is checked by
+#      tests/unit/test_solver_plastic.c (and the rung-8 text reports the
+#      errors against it).
 #    - The column collapse of 4 (phi = 30, c = 0), every aspect ratio at
 #      L0/dp = 8, 16 and 32 (a <= 3 at 32), with the Cross model's rows of 4
 #      beside it.

@@ -179,8 +179,8 @@ int main(void) {
   CHECK(fabs(travel) < 0.01 * dp, "centre of mass moved %.3g dp", travel / dp);
   CHECK(vmax < 1e-4 * sqrt(g * H), "fastest particle %.3g sqrt(gH)", vmax / sqrt(g * H));
   /* a sand heap on a flat: a cohesionless box slumps at its ends, and its
-   * slumped ends take 4 s to come below 1e-4 sqrt(gH) (3.6e-4 at 2 s, 9e-5
-   * at 5 s): settled for 5 s, not the block's 1 s */
+   * slumped ends come below 1e-4 sqrt(gH) only from 4.5 s on (3.6e-4 at
+   * 2 s, 9e-5 at 5 s): settled for 5 s, not the block's 1 s */
   const double Hh = 0.1;
   scene heap = {2, 0.025, 0, 0.5, 0, Hh, 0, 30, -1, 0, LSPH_RHEO_ELASTOPLASTIC};
   at_rest(&heap, 5.0, hold, &travel, &vmax, failed, sizeof failed);
