@@ -134,7 +134,7 @@ fuzz_one() {
 before=()
 for t in "${targets[@]}"; do
   mkdir -p "$out/crashes/$t"
-  before+=("$(find "$out/crashes/$t" -type f | wc -l)")
+  before+=("$(find "$out/crashes/$t" -maxdepth 1 -type f | wc -l)")
 done
 if [ "$parallel" -eq 1 ]; then
   for t in "${targets[@]}"; do fuzz_one "$t" & done
@@ -142,10 +142,32 @@ if [ "$parallel" -eq 1 ]; then
 else
   for t in "${targets[@]}"; do fuzz_one "$t"; done
 fi
+# A finding whose first frame outside the sanitizers is inside libhdf5 is
+# HDF5's own (1.10.8's object-header decoding, docs/bad-input.md): lsph
+# cannot fix it there, so it is moved to crashes/TARGET/hdf5/ with its
+# stack and reported, not counted.
+first_frame() { # FILE: the module or function of the first frame that is not the sanitizers'
+  ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    timeout 120 "$out/fuzz_$1" -rss_limit_mb=2048 -malloc_limit_mb=2048 "$2" 2>&1 |
+    grep -E '^ +#[0-9]+ 0x' |
+    grep -v -E ' in (__interceptor_|__asan|__sanitizer|__ubsan|fuzzer::|malloc|calloc|realloc|free|operator new)' |
+    head -1
+}
 found=0
 i=0
 for t in "${targets[@]}"; do
-  after=$(find "$out/crashes/$t" -type f | wc -l)
+  mkdir -p "$out/crashes/$t/hdf5"
+  hdf5=0
+  for f in $(find "$out/crashes/$t" -maxdepth 1 -type f -newer "$out/fuzz_$t" | sort); do
+    if first_frame "$t" "$f" | grep -q 'libhdf5'; then
+      mv "$f" "$out/crashes/$t/hdf5/"
+      first_frame "$t" "$out/crashes/$t/hdf5/${f##*/}" > "$out/crashes/$t/hdf5/${f##*/}.frame"
+      hdf5=$((hdf5 + 1))
+    fi
+  done
+  [ "$hdf5" -gt 0 ] && say "$t: $hdf5 finding(s) inside HDF5 itself, in $out/crashes/$t/hdf5 (not counted)"
+  after=$(find "$out/crashes/$t" -maxdepth 1 -type f | wc -l)
   if [ "$after" -gt "${before[$i]}" ]; then
     say "$t: $((after - before[i])) finding(s) in $out/crashes/$t (log: $out/$t.log)"
     found=1

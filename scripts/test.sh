@@ -4,7 +4,11 @@
 # (build-asan), and print one summary line counting both:
 # "tests: N passed, N failed". The validation suite and the benchmarks are
 # separate (see README). The sanitizer stage runs only when the normal one
-# passed; LSPH_SANITIZE=0 leaves it out. docs/bad-input.md says more.
+# passed; LSPH_SANITIZE=0 leaves it out. Then a short fuzz of every target
+# (scripts/fuzz.sh --parallel --keep-going, LSPH_FUZZ_SECONDS each, default
+# 60; 0 leaves it out), counted as one test: a finding in lsph fails it, one
+# inside HDF5 itself is reported and not counted. docs/bad-input.md says
+# more.
 #
 #   scripts/test.sh [meson test options...]
 #   LSPH_BUILD=DIR        the normal build (default build)
@@ -50,6 +54,17 @@ if [ "$status" -eq 0 ] && [ "${LSPH_SANITIZE:-1}" != 0 ]; then
   meson test -C "$asan_build" --no-rebuild --print-errorlogs --no-suite validation \
     --timeout-multiplier 3 "$@" || status=$?
   count "$asan_build"
+fi
+
+fuzz_secs=${LSPH_FUZZ_SECONDS:-60}
+if [ "$status" -eq 0 ] && [ "$fuzz_secs" != 0 ]; then
+  echo "test: a short fuzz, ${fuzz_secs} s per target (build-fuzz)" >&2
+  if scripts/fuzz.sh --parallel --keep-going "$fuzz_secs"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    status=1
+  fi
 fi
 
 echo "tests: ${passed} passed, ${failed} failed"

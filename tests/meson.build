@@ -101,6 +101,30 @@ foreach name, script : bad_input_tests
     timeout: 300, depends: lsph_tool_targets + [lsph_badfile])
 endforeach
 
+# The fuzz targets (tests/fuzz/fuzz_*.c, scripts/fuzz.sh) built without
+# libFuzzer, to replay the kept findings and the corpus of tests/data/bad/
+# through the same readers and checks in the default suite (and under the
+# sanitizers in scripts/test.sh's second stage). The hdf5-*.h5 files crash
+# inside HDF5 1.10.8 itself (docs/bad-input.md) and are left out here.
+replay_pipefile = executable('replay-pipefile',
+  ['fuzz/fuzz_pipefile.c', 'fuzz/replay_main.c'], dependencies: [lsph_dep, hdf5_dep])
+replay_text = executable('replay-text-inputs',
+  ['fuzz/fuzz_text_inputs.c', 'fuzz/replay_main.c'], dependencies: lsph_dep)
+bad_h5 = []
+bad_text = []
+foreach f : run_command('sh', '-c',
+    'cd "$1" && ls', '-', meson.current_source_dir() / 'data' / 'bad',
+    check: true).stdout().strip().split('\n')
+  if f.endswith('.h5') and not f.startswith('hdf5-')
+    bad_h5 += files('data/bad' / f)
+  elif f.endswith('.toml') or f.endswith('.obj') or f.endswith('.stl') or f.endswith('.ply')
+    bad_text += files('data/bad' / f)
+  endif
+endforeach
+test('fuzz_replay_pipefile', replay_pipefile, args: bad_h5, env: test_env, suite: 'cli')
+test('fuzz_replay_text_inputs', replay_text, args: ['--pick-by-extension'] + bad_text,
+  env: test_env, suite: 'cli')
+
 # The validation ladder (scripts/validate.sh, docs/validation.md): 114
 # runs, some two hours on one core. Run it with `meson test -C build --suite
 # validation`; the default setup leaves it out (tests/cli/validation_quick.sh

@@ -330,8 +330,15 @@ static int dataset_count(lsph_file *f, hid_t d, const char *path, int r,
                          const hsize_t *hd, size_t *count, lsph_error *e) {
   hid_t ft = H5Dget_type(d);
   size_t esz = ft >= 0 ? H5Tget_size(ft) : 0;
+  H5T_class_t cls = ft >= 0 ? H5Tget_class(ft) : H5T_NO_CLASS;
   if (ft >= 0) H5Tclose(ft);
   if (esz == 0) return lsph_fail(e, LSPH_EDATA, "%s: dataset %s has no valid type", f->name, path);
+  /* every array of a pipeline file is of integers or floats of at most 8
+   * bytes: another type (a corrupt one can declare gigabytes per value)
+   * would make HDF5 allocate a conversion buffer of that size */
+  if ((cls != H5T_INTEGER && cls != H5T_FLOAT) || esz > 8)
+    return lsph_fail(e, LSPH_EDATA, "%s: dataset %s is not of numbers (type class %d, %zu bytes)",
+                     f->name, path, (int)cls, esz);
   size_t c = 1;
   for (int i = 0; i < r; i++) { /* the product stays within SIZE_MAX / 8 bytes */
     char what[600];
@@ -984,8 +991,10 @@ int lsph_file_read_materials(lsph_file *f, lsph_materials *t, lsph_error *e) {
     hsize_t rows = 0;
     if (d >= 0) { /* H5Dread fills the whole dataspace: it must hold n rows */
       hid_t sp = H5Dget_space(d), ty = H5Dget_type(d);
+      /* (a corrupt type can declare gigabytes per string: HDF5 would
+       * allocate its conversion buffer of that size) */
       if (H5Sget_simple_extent_ndims(sp) != 1 || H5Tget_class(ty) != H5T_STRING ||
-          H5Tis_variable_str(ty) > 0)
+          H5Tis_variable_str(ty) > 0 || H5Tget_size(ty) > 4096)
         rows = (hsize_t)-1;
       else
         H5Sget_simple_extent_dims(sp, &rows, NULL);
