@@ -6,42 +6,106 @@
 
 #define CK "/run/checkpoint"
 
-static const char *cols[7] = {"x", "y", "z", "vx", "vy", "vz", "rho"};
-
-static double *col_of(const lsph_sim *s, int k) {
-  const sph_fluid_state *f = &s->f;
-  double *c[7] = {f->x, f->y, f->z, f->vx, f->vy, f->vz, f->rho};
-  return c[k];
-}
-
-/* The rates a pec step begins with (the last step's mid-point's) and what
- * the guards and the series read of that evaluation: kept so that a resumed
- * pec run repeats the uninterrupted one. */
-#define NLAG 8
-static const char *lag_cols[NLAG] = {"ax", "ay", "az", "drho", "p", "mu", "wall_gap", "near2"};
-static const char *lag_units[NLAG] = {"m/s^2", "m/s^2", "m/s^2", "kg/(m^3 s)",
-                                      "Pa",    "Pa s",  "m",     "m^2"};
-
-static double *lag_of(const lsph_sim *s, int k) {
-  const sph_fluid_state *f = &s->f;
-  double *c[NLAG] = {f->ax, f->ay, f->az, f->drho, f->p, f->mu, f->wall_gap, f->near2};
-  return c[k];
-}
-
-/* The elasto-plastic model's stress (state) and its rate (lagged). */
-static const char *stress_cols[T_N] = {"stress_xx", "stress_yy", "stress_zz",
-                                       "stress_xy", "stress_xz", "stress_yz"};
-static const char *stress_rate_cols[T_N] = {"stress_rate_xx", "stress_rate_yy",
-                                            "stress_rate_zz", "stress_rate_xy",
-                                            "stress_rate_xz", "stress_rate_yz"};
-
 /* Write n doubles as the column GROUP/NAME. */
 static int write_column(lsph_file *f, const char *group, const char *name, size_t n,
                         const double *src, const char *units, const char *desc, lsph_error *e) {
-  char p[64];
+  char p[128];
   snprintf(p, sizeof p, "%s/%s", group, name);
   size_t d1[1] = {n};
   return lsph_file_write_array(f, p, LSPH_F64, 1, d1, src, units, desc, e);
+}
+
+/* Read the column GROUP/NAME of n doubles into dst. */
+static int read_column(lsph_file *f, const char *group, const char *name, size_t n, double *dst,
+                       lsph_error *e) {
+  char p[128];
+  snprintf(p, sizeof p, "%s/%s", group, name);
+  size_t dims[2];
+  void *buf = NULL;
+  int rc = lsph_file_read_array(f, p, LSPH_F64, 1, dims, &buf, e);
+  if (rc) return rc;
+  if (dims[0] != n) {
+    free(buf);
+    return lsph_fail(e, LSPH_EDATA, "%s: %s has %zu particles, /fluid %zu", lsph_file_name(f), p,
+                     dims[0], n);
+  }
+  memcpy(dst, buf, n * sizeof(double));
+  free(buf);
+  return LSPH_OK;
+}
+
+/* what each group's columns are, after the field's own description */
+static const char *group_note(int group) {
+  return group == SPH_CK_LAGGED ? "the last step's mid-point evaluation (pec), working order"
+       : group == SPH_CK_REST   ? "what a particle held at rest keeps, working order"
+                                : "working order";
+}
+
+/* A vector's component suffix: x, y, z or xx, yy, zz, xy, xz, yz. */
+static const char *component(int n, int k) {
+  static const char *xyz[3] = {"x", "y", "z"};
+  static const char *t[T_N] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  return n == 3 ? xyz[k] : t[k];
+}
+
+/* Written by files before the column was kept: read when present. */
+static int optional_column(int group, const char *name) {
+  return group == SPH_CK_LAGGED && !strcmp(name, "wall_kind");
+}
+
+/* One field's columns: write (dir 0) or read (dir 1). */
+static int field_columns(int dir, lsph_file *f, int group, const char *path, const char *col,
+                         int n, double **arrays, size_t count, const char *units,
+                         const char *desc, lsph_error *e) {
+  char name[64], d[256];
+  snprintf(d, sizeof d, "%s; %s", desc, group_note(group));
+  for (int k = 0; k < n; k++) {
+    if (n == 1) snprintf(name, sizeof name, "%s", col);
+    else snprintf(name, sizeof name, "%s_%s", col, component(n, k));
+    int rc;
+    if (dir == 0)
+      rc = write_column(f, path, name, count, arrays[k], units, d, e);
+    else {
+      char full[128];
+      snprintf(full, sizeof full, "%s/%s", path, name);
+      if (optional_column(group, name) && !lsph_file_has(f, full)) continue;
+      rc = read_column(f, path, name, count, arrays[k], e);
+    }
+    if (rc) return rc;
+  }
+  return LSPH_OK;
+}
+
+static int group_columns(int dir, const lsph_sim *s, int group, lsph_file *f, const char *path,
+                         lsph_error *e) {
+  const sph_fluid_state *fl = &s->f;
+  int rc = LSPH_OK;
+#define CK_SCALAR(type, name, n_, model, kept, ck, col, units, desc)                            \
+  _Static_assert(!(ck) || sizeof(type) == sizeof(double), "a checkpoint column is of doubles"); \
+  if (!rc && ((ck) & group) && (model == SPH_ALL || s->plastic)) {                              \
+    double *a[1] = {(double *)(void *)fl->name};                                                \
+    rc = field_columns(dir, f, group, path, col, 1, a, fl->n, units, desc, e);                  \
+  }
+#define CK_VECTOR(type, name, n_, model, kept, ck, col, units, desc)                            \
+  _Static_assert(!(ck) || sizeof(type) == sizeof(double), "a checkpoint column is of doubles"); \
+  if (!rc && ((ck) & group) && (model == SPH_ALL || s->plastic))                                \
+    rc = field_columns(dir, f, group, path, col, n_, (double **)(void *)fl->name, fl->n, units, \
+                       desc, e);
+  SPH_FLUID_SCALARS(CK_SCALAR)
+  SPH_FLUID_VECTORS(CK_VECTOR)
+#undef CK_SCALAR
+#undef CK_VECTOR
+  return rc;
+}
+
+int sph_checkpoint_write_columns(const lsph_sim *s, int group, lsph_file *f, const char *path,
+                                 lsph_error *e) {
+  return group_columns(0, s, group, f, path, e);
+}
+
+int sph_checkpoint_read_columns(lsph_sim *s, int group, lsph_file *f, const char *path,
+                                lsph_error *e) {
+  return group_columns(1, s, group, f, path, e);
 }
 
 int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file *f,
@@ -50,32 +114,17 @@ int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file
   lsph_file_remove(f, CK, e);
   if ((rc = lsph_file_make_group(f, CK, e))) return rc;
   size_t d1[1] = {s->f.n};
-  for (int k = 0; k < 7; k++)
-    if ((rc = write_column(f, CK, cols[k], s->f.n, col_of(s, k),
-                           k < 3 ? "m" : k < 6 ? "m/s" : "kg/m^3",
-                           "solver state in its working order", e)))
-      return rc;
-  if ((rc = lsph_file_write_array(f, CK "/id", LSPH_I64, 1, d1, s->f.id, "1",
+  if ((rc = sph_checkpoint_write_columns(s, SPH_CK_STATE, f, CK, e)) ||
+      (rc = lsph_file_write_array(f, CK "/id", LSPH_I64, 1, d1, s->f.id, "1",
                                   "row in /fluid of each working slot", e)))
     return rc;
-  for (int t = 0; s->plastic && t < T_N; t++)
-    if ((rc = write_column(f, CK, stress_cols[t], s->f.n, s->f.sig[t], "Pa",
-                           "deviatoric stress of the elasto-plastic model", e)))
-      return rc;
   if (s->lagged) {
-    if ((rc = lsph_file_make_group(f, CK "/lagged", e))) return rc;
-    for (int k = 0; k < NLAG; k++)
-      if ((rc = write_column(f, CK "/lagged", lag_cols[k], s->f.n, lag_of(s, k), lag_units[k],
-                             "the last step's mid-point evaluation (pec)", e)))
-        return rc;
-    for (int t = 0; s->plastic && t < T_N; t++)
-      if ((rc = write_column(f, CK "/lagged", stress_rate_cols[t], s->f.n, s->f.dsig[t], "Pa/s",
-                             "the last step's mid-point evaluation (pec)", e)))
-        return rc;
-    if ((rc = write_column(f, CK "/lagged", "wall_kind", s->f.n, s->f.wall_kind, "1",
-                           "kind of the nearest surface boundary particle (pec)", e)))
-      return rc;
-    if ((rc = lsph_file_set_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
+    /* the rates a pec step begins with (the last step's mid-point's) and
+     * what the guards and the series read of that evaluation: kept so that
+     * a resumed pec run repeats the uninterrupted one */
+    if ((rc = lsph_file_make_group(f, CK "/lagged", e)) ||
+        (rc = sph_checkpoint_write_columns(s, SPH_CK_LAGGED, f, CK "/lagged", e)) ||
+        (rc = lsph_file_set_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
       return rc;
   }
   /* the lists' and the rest economy's state (pairs.c, rest.c) */
@@ -95,34 +144,12 @@ int sph_checkpoint_write(const lsph_sim *s, const sph_run_counters *r, lsph_file
   return LSPH_OK;
 }
 
-/* Read the column GROUP/NAME of n doubles into dst. */
-static int read_column(lsph_file *f, const char *group, const char *name, size_t n, double *dst,
-                       lsph_error *e) {
-  char p[64];
-  snprintf(p, sizeof p, "%s/%s", group, name);
-  size_t dims[2];
-  void *buf = NULL;
-  int rc = lsph_file_read_array(f, p, LSPH_F64, 1, dims, &buf, e);
-  if (rc) return rc;
-  if (dims[0] != n) {
-    free(buf);
-    return lsph_fail(e, LSPH_EDATA, "%s: %s has %zu particles, /fluid %zu", lsph_file_name(f), p,
-                     dims[0], n);
-  }
-  memcpy(dst, buf, n * sizeof(double));
-  free(buf);
-  return LSPH_OK;
-}
-
 int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_error *e) {
   int rc = lsph_file_require(f, CK, "a run file or checkpoint", e);
   if (rc) return rc;
   size_t dims[2];
   void *buf = NULL;
-  for (int k = 0; k < 7; k++)
-    if ((rc = read_column(f, CK, cols[k], s->f.n, col_of(s, k), e))) return rc;
-  for (int t = 0; s->plastic && t < T_N; t++)
-    if ((rc = read_column(f, CK, stress_cols[t], s->f.n, s->f.sig[t], e))) return rc;
+  if ((rc = sph_checkpoint_read_columns(s, SPH_CK_STATE, f, CK, e))) return rc;
   if ((rc = lsph_file_read_array(f, CK "/id", LSPH_I64, 1, dims, &buf, e))) return rc;
   int64_t *id = buf;
   /* materials and masses follow the particles' rows */
@@ -175,14 +202,7 @@ int sph_checkpoint_read(lsph_sim *s, sph_run_counters *r, lsph_file *f, lsph_err
   s->pairs.valid = 0;
   s->have_good = 0;
   if (s->c.integrator == LSPH_INTEGRATOR_PEC && lsph_file_has(f, CK "/lagged")) {
-    for (int k = 0; k < NLAG; k++)
-      if ((rc = read_column(f, CK "/lagged", lag_cols[k], s->f.n, lag_of(s, k), e))) return rc;
-    for (int t = 0; s->plastic && t < T_N; t++)
-      if ((rc = read_column(f, CK "/lagged", stress_rate_cols[t], s->f.n, s->f.dsig[t], e)))
-        return rc;
-    if (lsph_file_has(f, CK "/lagged/wall_kind") && /* files before it: terrain */
-        (rc = read_column(f, CK "/lagged", "wall_kind", s->f.n, s->f.wall_kind, e)))
-      return rc;
+    if ((rc = sph_checkpoint_read_columns(s, SPH_CK_LAGGED, f, CK "/lagged", e))) return rc;
     if ((rc = lsph_file_get_attr_f64(f, CK "/lagged", "obstacle_force", 3, s->obstacle_force, e)))
       return rc;
     s->lagged = 1;

@@ -98,50 +98,48 @@ int sph_integrate(lsph_sim *s, double dt, lsph_error *e) {
   return LSPH_OK;
 }
 
-/* Sort the fluid arrays into cell order (the order of the last binning). */
+/* a[k] = a[ord[k]] for an array of n elements of size bytes, through tmp
+ * (an element is copied as the integer of its size: bit for bit) */
+static inline void permute(void *a, size_t size, const size_t *ord, size_t n, void *tmp) {
+  switch (size) {
+  case 8: {
+    uint64_t *v = a, *t = tmp;
+    for (size_t k = 0; k < n; k++) t[k] = v[ord[k]];
+    break;
+  }
+  case 4: {
+    uint32_t *v = a, *t = tmp;
+    for (size_t k = 0; k < n; k++) t[k] = v[ord[k]];
+    break;
+  }
+  default: {
+    uint8_t *v = a, *t = tmp;
+    for (size_t k = 0; k < n; k++) t[k] = v[ord[k]];
+    break;
+  }
+  }
+  memcpy(a, tmp, n * size);
+}
+
+/* Sort the fluid arrays into cell order (the order of the last binning):
+ * every field of fluid_fields.h marked SPH_KEPT (the state, and what an
+ * evaluation leaves for the next step); the fresh ones are derived anew. */
 void sph_reorder(lsph_sim *s) {
   sph_fluid_state *f = &s->f;
   const size_t n = f->n;
   if (!n || !s->cells.fitem) return;
   const size_t *ord = s->cells.fitem;
-  double *tmp = s->scratch;
-#define PERMUTE_D(a)                                          \
-  do {                                                        \
-    for (size_t k = 0; k < n; k++) tmp[k] = f->a[ord[k]];     \
-    memcpy(f->a, tmp, n * sizeof *tmp);                       \
-  } while (0)
-  PERMUTE_D(x); PERMUTE_D(y); PERMUTE_D(z);
-  PERMUTE_D(vx); PERMUTE_D(vy); PERMUTE_D(vz);
-  PERMUTE_D(rho); PERMUTE_D(m);
-  PERMUTE_D(x0); PERMUTE_D(y0); PERMUTE_D(z0);
-  PERMUTE_D(vx0); PERMUTE_D(vy0); PERMUTE_D(vz0); PERMUTE_D(rho_0);
-  PERMUTE_D(still);
-  /* the rates and what the guards read, which a lagged step keeps */
-  PERMUTE_D(ax); PERMUTE_D(ay); PERMUTE_D(az); PERMUTE_D(drho);
-  PERMUTE_D(p); PERMUTE_D(mu); PERMUTE_D(wall_gap); PERMUTE_D(wall_kind); PERMUTE_D(near2);
-  /* what a particle held at rest keeps for its neighbours (rest.c) */
-  PERMUTE_D(gdot);
-  for (int a = 0; a < 3; a++) PERMUTE_D(grho[a]);
-  for (int t = 0; t < T_N; t++) {
-    PERMUTE_D(tau[t]); PERMUTE_D(tau_rho2[t]);
-  }
-  if (s->plastic) { /* the stress of the state, its lagged rate, its wall bound */
-    for (int t = 0; t < T_N; t++) {
-      PERMUTE_D(sig[t]); PERMUTE_D(sig0[t]); PERMUTE_D(dsig[t]);
-    }
-    for (int a = 0; a < 3; a++) PERMUTE_D(wall_n[a]);
-    PERMUTE_D(wall_r);
-  }
-#undef PERMUTE_D
-  int64_t *ti = (int64_t *)tmp;
-  for (size_t k = 0; k < n; k++) ti[k] = f->id[ord[k]];
-  memcpy(f->id, ti, n * sizeof *ti);
-  int32_t *tm = (int32_t *)tmp;
-  for (size_t k = 0; k < n; k++) tm[k] = f->mat[ord[k]];
-  memcpy(f->mat, tm, n * sizeof *tm);
-  uint8_t *tb = (uint8_t *)tmp;
-  for (size_t k = 0; k < n; k++) tb[k] = f->frozen[ord[k]];
-  memcpy(f->frozen, tb, n);
+  void *tmp = s->scratch;
+#define REORDER_SCALAR(type, name, n_, model, kept, ck, col, units, desc)                       \
+  if (kept == SPH_KEPT && (model == SPH_ALL || s->plastic))                                     \
+    permute(f->name, sizeof(type), ord, n, tmp);
+#define REORDER_VECTOR(type, name, n_, model, kept, ck, col, units, desc)                       \
+  for (int k = 0; k < n_ && kept == SPH_KEPT && (model == SPH_ALL || s->plastic); k++)          \
+    permute(f->name[k], sizeof(type), ord, n, tmp);
+  SPH_FLUID_SCALARS(REORDER_SCALAR)
+  SPH_FLUID_VECTORS(REORDER_VECTOR)
+#undef REORDER_SCALAR
+#undef REORDER_VECTOR
   s->evaluated = 0;
   s->pairs.valid = 0;
 }

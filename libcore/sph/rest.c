@@ -64,24 +64,9 @@ void sph_rest_update(lsph_sim *s) {
   s->frozen = frozen;
 }
 
-/* The columns a checkpoint keeps for the rest economy: the still time, and
- * what a held particle's neighbours read of it from its last evaluation. */
-enum { REST_HELD = 5 + 3 + 2 * T_N };
-static void rest_columns(const lsph_sim *s, double *c[REST_HELD], char names[REST_HELD][16]) {
-  const sph_fluid_state *f = &s->f;
-  static const char *t[T_N] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-  int k = 0;
-  c[k] = f->still, snprintf(names[k++], 16, "still");
-  c[k] = f->mu, snprintf(names[k++], 16, "mu");
-  c[k] = f->gdot, snprintf(names[k++], 16, "gdot");
-  c[k] = f->near2, snprintf(names[k++], 16, "near2");
-  c[k] = f->wall_gap, snprintf(names[k++], 16, "wall_gap");
-  for (int a = 0; a < 3; a++) c[k] = f->grho[a], snprintf(names[k++], 16, "grho_%c", "xyz"[a]);
-  for (int a = 0; a < T_N; a++) c[k] = f->tau[a], snprintf(names[k++], 16, "tau_%s", t[a]);
-  for (int a = 0; a < T_N; a++)
-    c[k] = f->tau_rho2[a], snprintf(names[k++], 16, "tau_rho2_%s", t[a]);
-}
-
+/* A checkpoint keeps for the rest economy the held marks, and the columns
+ * of fluid_fields.h marked SPH_CK_REST: the still time, and what a held
+ * particle's neighbours read of it from its last evaluation. */
 int sph_rest_checkpoint_write(const lsph_sim *s, lsph_file *f, const char *group,
                               lsph_error *e) {
   if (!(s->c.freeze_speed > 0)) return LSPH_OK;
@@ -93,16 +78,7 @@ int sph_rest_checkpoint_write(const lsph_sim *s, lsph_file *f, const char *group
   if ((rc = lsph_file_write_array(f, path, LSPH_U8, 1, d1, s->f.frozen, "1",
                                   "held at rest (working order)", e)))
     return rc;
-  double *c[REST_HELD];
-  char names[REST_HELD][16];
-  rest_columns(s, c, names);
-  for (int k = 0; k < REST_HELD; k++) {
-    snprintf(path, sizeof path, "%s/%s", group, names[k]);
-    if ((rc = lsph_file_write_array(f, path, LSPH_F64, 1, d1, c[k], "",
-                                    k ? "the value a held particle keeps (working order)"
-                                      : "still time, s (working order)", e)))
-      return rc;
-  }
+  if ((rc = sph_checkpoint_write_columns(s, SPH_CK_REST, f, group, e))) return rc;
   /* the counts of the rest_skipped_share, less an evaluation of the
    * current state (pc, for the series) that a resumed run does again */
   const int again = s->evaluated && !s->lagged;
@@ -133,20 +109,7 @@ int sph_rest_checkpoint_read(lsph_sim *s, lsph_file *f, const char *group, lsph_
   size_t frozen = 0;
   for (size_t i = 0; i < n; i++) frozen += (fl->frozen[i] = fz[i] != 0);
   free(buf);
-  double *c[REST_HELD];
-  char names[REST_HELD][16];
-  rest_columns(s, c, names);
-  for (int k = 0; k < REST_HELD; k++) {
-    snprintf(path, sizeof path, "%s/%s", group, names[k]);
-    if ((rc = lsph_file_read_array(f, path, LSPH_F64, 1, dims, &buf, e))) return rc;
-    if (dims[0] != n) {
-      free(buf);
-      return lsph_fail(e, LSPH_EDATA, "%s: %s has %zu particles, /fluid %zu",
-                       lsph_file_name(f), path, dims[0], n);
-    }
-    memcpy(c[k], buf, n * sizeof(double));
-    free(buf);
-  }
+  if ((rc = sph_checkpoint_read_columns(s, SPH_CK_REST, f, group, e))) return rc;
   s->frozen = frozen;
   double ev[2];
   if ((rc = lsph_file_get_attr_f64(f, group, "evaluations", 2, ev, e))) return rc;

@@ -42,49 +42,33 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   c->max_time = 600.0;
 }
 
-/* The fluid's double arrays, for allocating and freeing them in one place. */
-#define FLUID_ARRAYS(f)                                                                   \
-  {&f->x, &f->y, &f->z, &f->vx, &f->vy, &f->vz, &f->rho, &f->m,                           \
-   &f->x0, &f->y0, &f->z0, &f->vx0, &f->vy0, &f->vz0, &f->rho_0,                          \
-   &f->p, &f->ax, &f->ay, &f->az, &f->drho, &f->mu, &f->gdot,                             \
-   &f->grho[0], &f->grho[1], &f->grho[2], &f->wall_gap, &f->wall_kind, &f->near2,         \
-   &f->tau[0], &f->tau[1], &f->tau[2], &f->tau[3], &f->tau[4], &f->tau[5],                \
-   &f->vol, &f->p_rho2, &f->sound, &f->tau_rho2[0], &f->tau_rho2[1],                      \
-   &f->tau_rho2[2], &f->tau_rho2[3], &f->tau_rho2[4], &f->tau_rho2[5]}
-/* ... and those of the elasto-plastic model, allocated only for it */
-#define PLASTIC_ARRAYS(f)                                                                 \
-  {&f->sig[0], &f->sig[1], &f->sig[2], &f->sig[3], &f->sig[4], &f->sig[5],                \
-   &f->sig0[0], &f->sig0[1], &f->sig0[2], &f->sig0[3], &f->sig0[4], &f->sig0[5],          \
-   &f->dsig[0], &f->dsig[1], &f->dsig[2], &f->dsig[3], &f->dsig[4], &f->dsig[5],          \
-   &f->wall_n[0], &f->wall_n[1], &f->wall_n[2], &f->wall_r}
-
+/* The fluid's arrays, from the table of fluid_fields.h: every field, and
+ * the elasto-plastic model's only for it (NULL otherwise). */
 static void fluid_free(sph_fluid_state *f) {
-  double **d[] = FLUID_ARRAYS(f), **dp[] = PLASTIC_ARRAYS(f);
-  for (size_t k = 0; k < sizeof d / sizeof *d; k++) free(*d[k]);
-  for (size_t k = 0; k < sizeof dp / sizeof *dp; k++) free(*dp[k]);
-  free(f->mat);
-  free(f->id);
-  free(f->frozen);
-  free(f->moving);
-  free(f->still);
+#define FREE_SCALAR(type, name, n_, model, kept, ck, col, units, desc) free(f->name);
+#define FREE_VECTOR(type, name, n_, model, kept, ck, col, units, desc)                          \
+  for (int k = 0; k < n_; k++) free(f->name[k]);
+  SPH_FLUID_SCALARS(FREE_SCALAR)
+  SPH_FLUID_VECTORS(FREE_VECTOR)
+#undef FREE_SCALAR
+#undef FREE_VECTOR
   memset(f, 0, sizeof *f);
 }
 
 static int fluid_alloc(sph_fluid_state *f, size_t n, int plastic) {
   memset(f, 0, sizeof *f);
   f->n = n;
-  size_t m = n ? n : 1;
-  double **d[] = FLUID_ARRAYS(f), **dp[] = PLASTIC_ARRAYS(f);
+  const size_t cap = n ? n : 1;
   int bad = 0;
-  for (size_t k = 0; k < sizeof d / sizeof *d; k++)
-    if (!(*d[k] = calloc(m, sizeof(double)))) bad = 1;
-  for (size_t k = 0; plastic && k < sizeof dp / sizeof *dp; k++)
-    if (!(*dp[k] = calloc(m, sizeof(double)))) bad = 1;
-  if (!(f->mat = calloc(m, sizeof *f->mat))) bad = 1;
-  if (!(f->id = calloc(m, sizeof *f->id))) bad = 1;
-  if (!(f->frozen = calloc(m, 1)) || !(f->moving = calloc(m, 1)) ||
-      !(f->still = calloc(m, sizeof *f->still)))
-    bad = 1;
+#define ALLOC_SCALAR(type, name, n_, model, kept, ck, col, units, desc)                         \
+  if ((model == SPH_ALL || plastic) && !(f->name = calloc(cap, sizeof(type)))) bad = 1;
+#define ALLOC_VECTOR(type, name, n_, model, kept, ck, col, units, desc)                         \
+  for (int k = 0; k < n_ && (model == SPH_ALL || plastic); k++)                                 \
+    if (!(f->name[k] = calloc(cap, sizeof(type)))) bad = 1;
+  SPH_FLUID_SCALARS(ALLOC_SCALAR)
+  SPH_FLUID_VECTORS(ALLOC_VECTOR)
+#undef ALLOC_SCALAR
+#undef ALLOC_VECTOR
   if (bad) fluid_free(f);
   return bad ? -1 : 0;
 }

@@ -10,6 +10,7 @@
 #include "lsph/heightfield.h"
 #include "lsph/solver.h"
 #include "cells.h"
+#include "fluid_fields.h"
 #include "kernel.h"
 #include "pairs.h"
 
@@ -24,35 +25,16 @@ typedef struct sph_material_row {
   double mu_damping;  /* Pa s, the damping viscosity (plasticity.h) */
 } sph_material_row;
 
+/* The fluid, one array per field of fluid_fields.h (the working order:
+ * id[] maps each slot to its row in /fluid). */
 typedef struct sph_fluid_state {
   size_t n;
-  double *x, *y, *z, *vx, *vy, *vz, *rho, *m;
-  int32_t *mat;
-  int64_t *id;
-  /* start of the step (the last state that passed the guards) */
-  double *x0, *y0, *z0, *vx0, *vy0, *vz0, *rho_0;
-  /* derived per evaluation */
-  double *p, *ax, *ay, *az, *drho, *mu, *gdot;
-  double *tau[T_N];
-  double *grho[3];    /* renormalised density gradient (delta-SPH, Marrone) */
-  double *wall_gap;   /* signed distance to the nearest surface boundary particle */
-  double *wall_kind;  /* that particle's kind (enum lsph_boundary_kind), for the guard */
-  double *near2;      /* squared distance to the nearest fluid neighbour */
-  /* per-particle factors of the pair sums, derived per evaluation so that
-   * the pair loops do not divide: m/rho, p/rho^2, c, tau/rho^2 */
-  double *vol, *p_rho2, *sound;
-  double *tau_rho2[T_N];
-  /* the rest economy (rest.c): held at rest, how long its neighbourhood
-   * has been still, and this step's "moving" mark */
-  uint8_t *frozen, *moving;
-  double *still;      /* s */
-  /* the elasto-plastic model (plasticity.h): the deviatoric stress (state,
-   * Pa), its value at the start of the step, and its rate (Pa/s, derived
-   * per evaluation; with pec the lagged rate of the last mid-point) */
-  double *sig[T_N], *sig0[T_N], *dsig[T_N];
-  /* its friction boundary per evaluation (forces.c): the particle's wall
-   * normal and the scale of the tangential wall-stress force */
-  double *wall_n[3], *wall_r;
+#define SPH_DECLARE_SCALAR(type, name, n_, model, kept, ck, col, units, desc) type *name;
+#define SPH_DECLARE_VECTOR(type, name, n_, model, kept, ck, col, units, desc) type *name[n_];
+  SPH_FLUID_SCALARS(SPH_DECLARE_SCALAR)
+  SPH_FLUID_VECTORS(SPH_DECLARE_VECTOR)
+#undef SPH_DECLARE_SCALAR
+#undef SPH_DECLARE_VECTOR
 } sph_fluid_state;
 
 typedef struct sph_boundary_state {
