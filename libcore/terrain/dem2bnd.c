@@ -46,6 +46,37 @@ static int write_profile(lsph_file *f, const lsph_profile *p, lsph_error *e) {
   return LSPH_OK;
 }
 
+/* The DEM's cells against the spacing (docs/dem2bnd.md, "Limits and
+ * refusals"): a warning, not a refusal, since both still give a boundary.
+ *  - cells coarser than LSPH_CELL_COARSE spacings: the terrain between
+ *    cell centres is a bilinear patch, so most particles sample no relief of
+ *    their own; the boundary costs (cell/dp)^2 particles a cell for nothing
+ *    the DEM holds;
+ *  - cells finer than 1/LSPH_CELL_FINE of the spacing: the boundary samples
+ *    the surface only every dp, so relief narrower than dp (gully floors,
+ *    spikes, pits) lies between its particles; the terrain hold then keeps
+ *    the flow out of it (docs/solver.md), often where the DEM is rough. */
+#define LSPH_CELL_COARSE 8.0
+#define LSPH_CELL_FINE 4.0
+static void warn_cell_ratio(const char *dem_name, double cell, double dp, const lsph_log *lg) {
+  if (!(cell > 0) || !(dp > 0)) return;
+  if (cell > LSPH_CELL_COARSE * dp)
+    lsph_logf(lg, LSPH_LOG_WARN,
+              "%s: cells of %g m are %.3g times the spacing %g m (more than %g): the "
+              "terrain has no relief below %g m, so a spacing near %g m gives the same "
+              "terrain with %.3g times fewer particles",
+              dem_name, cell, cell / dp, dp, LSPH_CELL_COARSE, cell, 0.5 * cell,
+              0.25 * (cell / dp) * (cell / dp));
+  else if (cell * LSPH_CELL_FINE < dp)
+    lsph_logf(lg, LSPH_LOG_WARN,
+              "%s: cells of %g m are 1/%.3g of the spacing %g m (finer than 1/%g): relief "
+              "narrower than the spacing lies between the boundary particles (the terrain "
+              "hold keeps the flow above it); average the DEM onto cells of about %g m "
+              "(gdalwarp -tr %g %g -r average) for a boundary of the same surface, or use "
+              "a finer spacing",
+              dem_name, cell, dp / cell, dp, LSPH_CELL_FINE, 0.5 * dp, 0.5 * dp, 0.5 * dp);
+}
+
 /* Keep only the cells within the release's energy-line reach (and a rim of
  * four spacings), then crop the grid to them. */
 static int apply_reach(const lsph_dem2bnd_options *o, lsph_grid *g,
@@ -268,6 +299,8 @@ int lsph_dem2bnd(const lsph_dem2bnd_options *o, const lsph_log *lg,
   if (o->argv && (rc = lsph_file_append_history(file, "dem2bnd", o->argc, o->argv, e)))
     goto done;
   rc = lsph_file_save(file, o->output, e);
+  /* after every refusal, so that a refused input gets one line */
+  if (!rc) warn_cell_ratio(dem_name, fmax(fabs(whole->gt[1]), fabs(whole->gt[5])), o->spacing, lg);
 
 done:
   if (file) lsph_file_close(file);

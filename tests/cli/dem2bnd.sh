@@ -179,5 +179,22 @@ bad "memory cap" 1 "needs about .* particles" "$T/plane.tif" -s 5 --max-memory 0
 bad "bad CRS" 2 "not a CRS" "$T/plane.tif" -s 5 --t_srs NOT_A_CRS
 bad "clip missing" 1 "nothere.geojson" "$T/plane.tif" -s 5 --clip "$T/nothere.geojson"
 
+# the DEM's cells against the spacing (docs/dem2bnd.md): 10 m cells warn at
+# a spacing of 1 m (10 spacings a cell, more than 8) and of 50 m (1/5, finer
+# than 1/4), each with one line naming the DEM and the ratio; at 5 m, none
+ratio() { # label spacing pattern
+  "$B" "$T/plane.tif" -s "$2" -q -o "$T/ratio.h5" 2>"$T/err"; rc=$?
+  if [ -z "$3" ]; then
+    [ $rc -eq 0 ] && [ ! -s "$T/err" ] && pass "$1" || fail "$1 (rc $rc): $(cat "$T/err")"
+  else
+    [ $rc -eq 0 ] && [ "$(wc -l < "$T/err")" = 1 ] && grep -q "$3" "$T/err" && [ -s "$T/ratio.h5" ] \
+      && pass "$1" || fail "$1 (rc $rc): $(cat "$T/err")"
+  fi
+  rm -f "$T/ratio.h5"
+}
+ratio "cells 10x the spacing: warned" 1 "^dem2bnd: warning: .*plane.tif: cells of 10 m are 10 times the spacing 1 m"
+ratio "cells 1/5 of the spacing: warned" 50 "^dem2bnd: warning: .*plane.tif: cells of 10 m are 1/5 of the spacing 50 m"
+ratio "cells 2x the spacing: no warning" 5 ""
+
 echo "$fails failed"
 [ $fails -eq 0 ]
