@@ -16,10 +16,12 @@
 set -euo pipefail
 
 usage() {
-  echo "usage: scripts/validate.sh [--quick] [--case NAME]... [--out DIR] [--build DIR] [--threads N] [--run-options OPTS] [--update-doc] [--report-only]" >&2
+  echo "usage: scripts/validate.sh [--quick] [--case NAME]... [--dim 2|3] [--out DIR] [--build DIR] [--threads N] [--run-options OPTS] [--update-doc] [--report-only]" >&2
   echo "  --quick       one spacing of every case: the coarsest (the middle one for" >&2
-  echo "                the 3D dam break, whose coarsest has 4 particles across)" >&2
+  echo "                the 3D dam break, whose coarsest has 4 particles across),"  >&2
+  echo "                two for the 2D dam break (its resolution trend)" >&2
   echo "  --case NAME   run only this case (repeatable; default all): $all_cases" >&2
+  echo "  --dim 2|3     run only the 2D (3D) runs of those cases" >&2
   echo "  --out DIR     results (default out/validation)" >&2
   echo "  --build DIR   build directory with tools/ (default \$LSPH_BUILD or build)" >&2
   echo "  --threads N   OpenMP threads per run (default 2)" >&2
@@ -39,12 +41,15 @@ threads=2
 update_doc=0
 report_only=0
 run_options=
+only_dim=
 while [[ $# -gt 0 ]]; do
   case $1 in
     --quick) quick=1 ;;
     --case) [[ " $all_cases " == *" ${2:-} "* ]] ||
               { echo "validate: --case: unknown case '${2:-}' (one of: $all_cases)" >&2; exit 2; }
             cases+=("$2"); shift ;;
+    --dim) [[ ${2:-} == [23] ]] || { echo "validate: --dim: 2 or 3, not '${2:-}'" >&2; exit 2; }
+           only_dim=$2; shift ;;
     --out) out=${2:?}; shift ;;
     --build) build=${2:?}; shift ;;
     --threads) threads=${2:?}; shift ;;
@@ -78,6 +83,7 @@ fi
 run() {
   local case=$1 dim=$2 dp=$3 opts=$4 cargs=$5 rargs=$6 margs=$7
   local name=$out/runs/$case-${dim}d-$dp-${opts////-} scene=$case
+  [[ -n $only_dim && $dim != "$only_dim" ]] && return 0
   if [[ $case == poiseuille || $case == bingham ]]; then scene=channel; fi
   if [[ $case == impact ]]; then scene=dam-break; margs+=" --series $name.pressure.tsv"; fi
   echo "validate: $case ${dim}D dp=$dp $opts" >&2
@@ -97,14 +103,15 @@ run() {
 # want CASE: whether CASE was asked for (all when no --case was given)
 want() { ((${#cases[@]} == 0)) || [[ " ${cases[*]} " == *" $1 "* ]]; }
 
-# spacings DP... : all of them, or with --quick the one marked @ (the first,
+# spacings DP... : all of them, or with --quick those marked @ (the first,
 # the coarsest, when none is: a case whose coarsest spacing is too coarse to
-# mean anything marks the next)
+# mean anything marks the next; a case whose trend the quick suite checks
+# marks two)
 spacings() {
   if ((!quick)); then echo "${@/#@/}"; return; fi
-  local d
-  for d in "$@"; do [[ $d == @* ]] && { echo "${d#@}"; return; }; done
-  echo "$1"
+  local d marked=()
+  for d in "$@"; do [[ $d == @* ]] && marked+=("${d#@}"); done
+  if ((${#marked[@]})); then echo "${marked[*]}"; else echo "$1"; fi
 }
 
 # 1. Hydrostatic tank, H = 0.2 m, for 100 sqrt(H/g) = 14.3 s. 2D: W = H/2,
@@ -127,17 +134,27 @@ done
 fi
 
 # 2. Dam break, water (Newtonian, mu = 1e-3 Pa s, as the unit test), T <= 3.
-#    2D: a = 0.24 m, a/dp = 12, 24, 48. 3D: a = 0.16 m, a/dp = 4, 8, 16,
-#    tank a/2 wide (friction side walls).
-db() { # DIM A DP K WIDTH
+#    2D: a = 0.24 m, a/dp = 12, 24, 48 (--quick: 12 and 24, the two cheapest
+#    that show the resolution trend, checked by tests/cli/validation_quick.sh).
+#    3D: a = 0.16 m, a/dp = 4, 8, 16, tank a/2 wide (friction side walls).
+#    In 2D also cubic/fixed-av: the artificial viscosity's alpha scaled as
+#    1/dp (0.1 at a/dp = 12, 0.2 at 24, 0.4 at 48), so that its viscosity
+#    alpha h c0 / 8 is the same at every spacing; what is left of the trend
+#    is the discretisation's (docs/validation.md, "Why the 2D error grows").
+db() { # DIM A DP K WIDTH [OPTIONS RUN-ARGS]
   local t
   t=$(echo "3.05 / sqrt(2 * 9.81 / $2)" | bc -l)
-  run dam-break "$1" "$3" "$4" "--column $2 $5 --viscosity 1e-3" \
-    "--time $t --rheology newtonian --kernel $4" "--column $2"
+  run dam-break "$1" "$3" "${6:-$4}" "--column $2 $5 --viscosity 1e-3" \
+    "--time $t --rheology newtonian --kernel $4 ${7:-}" "--column $2"
 }
 if want dam-break; then
-for dp in $(spacings 0.02 0.01 0.005); do
-  for k in cubic wendland; do db 2 0.24 "$dp" "$k" ""; done
+for dp in $(spacings @0.02 @0.01 0.005); do
+  for k in cubic wendland; do
+    # --quick: the trend's second spacing only for the runs it checks
+    ((quick)) && [[ $k == wendland && $dp != 0.02 ]] && continue
+    db 2 0.24 "$dp" "$k" ""
+  done
+  db 2 0.24 "$dp" cubic "" cubic/fixed-av "--alpha $(echo "0.1 * 0.02 / $dp" | bc -l)"
 done
 for dp in $(spacings 0.04 @0.02 0.01); do
   for k in cubic wendland; do db 3 0.16 "$dp" "$k" "--width 0.08"; done

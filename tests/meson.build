@@ -65,6 +65,17 @@ foreach name, script : cli_tests
   test(name, bash, args: [files(script)], env: test_env, suite: 'cli',
     timeout: 600, depends: lsph_tool_targets)
 endforeach
+# The 2D dam break's error against Martin & Moyce 1952 and Koshizuka & Oka
+# 1996 grows with resolution (a/dp = 12 -> 24 by more than the experiments'
+# scatter): an expected failure. It is no bug of the solver (with the
+# artificial viscosity held at one viscosity the front converges, and
+# validation_quick checks that): the default alpha's viscosity alpha h c0 / 8
+# vanishes as h does, and the front tends to the ideal fluid's instant
+# release, which both experiments lag (the gate's lift, the floor's boundary
+# layer; docs/validation.md, "Why the 2D error grows with resolution"). When
+# this passes unexpectedly, the drift is gone: drop should_fail.
+test('validation_quick_drift', bash, args: [files('cli/validation_quick.sh'), '--drift'],
+  env: test_env, suite: 'cli', timeout: 600, depends: lsph_tool_targets, should_fail: true)
 
 # The bad-input corpus (docs/bad-input.md): a maker of broken pipeline files
 # and one script per program, replaying tests/data/bad/ too.
@@ -80,7 +91,7 @@ foreach name, script : bad_input_tests
     timeout: 300, depends: lsph_tool_targets + [lsph_badfile])
 endforeach
 
-# The validation ladder (scripts/validate.sh, docs/validation.md): 114
+# The validation ladder (scripts/validate.sh, docs/validation.md): 117
 # runs, some two hours on one core. Run it with `meson test -C build --suite
 # validation`; the default setup leaves it out (tests/cli/validation_quick.sh
 # is its fast subset).

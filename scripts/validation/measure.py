@@ -96,6 +96,35 @@ def tank(f, a):
     return rows
 
 
+def dam_break_band(t_end=3.0):
+    """The dam break's reference points: (T, Z, k, lo, hi) for every point
+    0 < T <= min(3, t_end) of Martin & Moyce 1952 (k = 0) and Koshizuka & Oka
+    1996 (k = 1), with the band [lo, hi] between it and the other experiment
+    interpolated linearly in T (the point alone where the other has none)."""
+    mm = load_reference("martin_moyce_1952.txt")  # Martin & Moyce 1952, both series
+    ko = load_reference("koshizuka_oka_1996.txt")  # Koshizuka & Oka 1996
+    pts = [(T, Z, 0) for T, Z in mm if 0 < T <= 3] + [(T, Z, 1) for T, Z in ko if 0 < T <= 3]
+    ref = (mm, ko)
+    out = []
+    for T, Z, k in pts:
+        if T > t_end:
+            continue
+        other = interp_or_nan(ref[1 - k][:, 0], ref[1 - k][:, 1], T)
+        lo = hi = Z
+        if not math.isnan(other):
+            lo, hi = min(Z, other), max(Z, other)
+        out.append((T, Z, k, lo, hi))
+    return out
+
+
+def dam_break_scatter():
+    """The scatter of the two experiments: the band's half-width
+    (hi - lo)/(hi + lo), how far either experiment lies from the middle of the
+    two, averaged over the reference points where both are defined (0.026)."""
+    w = [(hi - lo) / (hi + lo) for T, Z, k, lo, hi in dam_break_band() if hi > lo]
+    return float(np.mean(w))
+
+
 def dam_break(f, a):
     """Dam break, column a wide and 2a high: surge front Z = x/a against
     T = t sqrt(2g/a), for T <= 3, as tests/unit/test_solver_dambreak.c."""
@@ -103,18 +132,9 @@ def dam_break(f, a):
     s = f["run/series"]
     ts = s["time"][:] * math.sqrt(2 * G / col)
     zs = (s["front_position"][:] + 0.5 * dp) / col  # leading edge: farthest centre + dp/2
-    mm = load_reference("martin_moyce_1952.txt")  # Martin & Moyce 1952, both series
-    ko = load_reference("koshizuka_oka_1996.txt")  # Koshizuka & Oka 1996
-    pts = [(T, Z, 0) for T, Z in mm if 0 < T <= 3] + [(T, Z, 1) for T, Z in ko if 0 < T <= 3]
-    pts = [p for p in pts if p[0] <= ts[-1]]
-    ref = (mm, ko)
     band, dev = 0.0, ([], [])
-    for T, Z, k in pts:
+    for T, Z, k, lo, hi in dam_break_band(ts[-1]):
         z = float(np.interp(T, ts, zs))
-        other = interp_or_nan(ref[1 - k][:, 0], ref[1 - k][:, 1], T)
-        lo = hi = Z
-        if not math.isnan(other):
-            lo, hi = min(Z, other), max(Z, other)
         out = z / hi - 1 if z > hi else (1 - z / lo if z < lo else 0.0)
         band = max(band, out)
         dev[k].append(z / Z - 1)

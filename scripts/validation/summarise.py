@@ -54,11 +54,13 @@ BEGIN, END = "<!-- generated: begin -->", "<!-- generated: end -->"
 
 def is_default(opts):
     """Cubic kernel, friction walls, the stress form of the viscous force
-    (not 'morris') and, where given, lsph-run's default mu0/mu_B = 1e3
+    (not 'morris'), lsph-run's artificial viscosity (not the dam break's
+    'fixed-av') and, where given, lsph-run's default mu0/mu_B = 1e3
     (options 'mu0-1e2' etc. of the Bingham cases)."""
     mu0 = [o for o in opts.split("/") if o.startswith("mu0-")]
     return (opts.split("/")[0] == "cubic" and "free-slip" not in opts
-            and "morris" not in opts.split("/") and all(o == "mu0-1e3" for o in mu0))
+            and not {"morris", "fixed-av"} & set(opts.split("/"))
+            and all(o == "mu0-1e3" for o in mu0))
 
 
 def fmt(v):
