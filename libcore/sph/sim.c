@@ -438,6 +438,34 @@ int lsph_sim_fluid(const lsph_sim *s, int which, lsph_fluid *out) {
   return LSPH_OK;
 }
 
+int lsph_sim_is_plastic(const lsph_sim *s) { return s->plastic; }
+
+int lsph_sim_plastic_state(const lsph_sim *s, int which, double *stress, double *yield,
+                           lsph_error *e) {
+  if (!s->plastic)
+    return lsph_fail(e, LSPH_EUSAGE, "stress: the run is not elasto-plastic");
+  const sph_fluid_state *f = &s->f;
+  const int old = which == 1 && s->have_good;
+  /* XDMF's Tensor6 order of the components T_XX..T_YZ */
+  static const int order[T_N] = {T_XX, T_XY, T_XZ, T_YY, T_YZ, T_ZZ};
+  for (size_t i = 0; i < f->n; i++) {
+    const size_t o = (size_t)f->id[i];
+    double sg[T_N];
+    for (int t = 0; t < T_N; t++) sg[t] = old ? f->sig0[t][i] : f->sig[t][i];
+    if (stress)
+      for (int k = 0; k < T_N; k++) stress[T_N * o + k] = sg[order[k]];
+    if (yield) {
+      const sph_material_row *m = &s->mat[f->mat[i]];
+      const double rho = old ? f->rho_0[i] : f->rho[i];
+      const double ty = sph_ep_strength(m->cohesion, m->tan_phi,
+                                        sph_eos_pressure(rho, m->rho0, s->c0));
+      const double j = sph_ep_sqrt_j2(sg);
+      yield[o] = ty > 0 ? j / ty : (j > 0 ? 1.0 : 0.0);
+    }
+  }
+  return LSPH_OK;
+}
+
 int lsph_sim_stats_get(lsph_sim *s, lsph_sim_stats *st, lsph_error *e) {
   int rc = prepare(s, e);
   if (rc) return rc;

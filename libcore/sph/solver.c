@@ -17,6 +17,9 @@
 #include "state.h"
 #include "xdmf.h"
 
+/* components of a stress written to a file (Tensor6) */
+#define T_STRESS 6
+
 static double wall_now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -54,12 +57,35 @@ static int note_group(run_ctx *r, const char *g, double t) {
   return 0;
 }
 
+/* The elasto-plastic model's stress beside a state (docs/file-format.md):
+ * GROUP/deviatoric_stress (n x 6, Tensor6 order) and GROUP/yield_ratio. */
+static int write_stress(run_ctx *r, const char *group, int which, size_t n, lsph_error *e) {
+  double *st = malloc((n ? n : 1) * T_STRESS * sizeof *st), *y = malloc((n ? n : 1) * sizeof *y);
+  int rc = !st || !y ? lsph_fail(e, LSPH_ENOMEM, "run: out of memory")
+                     : lsph_sim_plastic_state(r->s, which, st, y, e);
+  char p[96];
+  size_t d2[2] = {n, T_STRESS}, d1[1] = {n};
+  snprintf(p, sizeof p, "%s/deviatoric_stress", group);
+  if (!rc)
+    rc = lsph_file_write_array(r->f, p, LSPH_F64, 2, d2, st, "Pa",
+                               "deviatoric stress of the elasto-plastic model, components xx, "
+                               "xy, xz, yy, yz, zz (XDMF Tensor6)", e);
+  snprintf(p, sizeof p, "%s/yield_ratio", group);
+  if (!rc)
+    rc = lsph_file_write_array(r->f, p, LSPH_F64, 1, d1, y, "1",
+                               "sqrt(J2) / (c + p tan(phi)): 1 on the yield surface, below it "
+                               "elastic", e);
+  free(st), free(y);
+  return rc;
+}
+
 static int write_state(run_ctx *r, const char *group, int which, double t, lsph_error *e) {
   lsph_fluid fl = {0};
   if (lsph_sim_fluid(r->s, which, &fl)) return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
   lsph_file_remove(r->f, group, e);
   int rc = lsph_file_write_fluid(r->f, group, &fl, e);
   if (!rc) rc = lsph_file_set_attr_f64(r->f, group, "time", 1, &t, e);
+  if (!rc && lsph_sim_is_plastic(r->s)) rc = write_stress(r, group, which, fl.n, e);
   lsph_fluid_free(&fl);
   return rc;
 }
@@ -117,11 +143,21 @@ static int save(run_ctx *r, const char *path, lsph_error *e) {
     free(g), free(t);
     return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
   }
+  int *stress = malloc((r->ngroups + 1) * sizeof *stress);
+  if (!stress) {
+    free(g), free(t);
+    return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
+  }
   size_t k = 0;
   for (; k < r->ngroups; k++) g[k] = r->groups[k], t[k] = r->times[k];
   if (lsph_file_has(r->f, "/run/final")) g[k] = "/run/final", t[k] = r->s->time, k++;
-  rc = sph_xdmf_write(xmf, path, n, k, g, t, e);
-  free(g), free(t);
+  for (size_t q = 0; q < k; q++) { /* a resumed file's older states may lack it */
+    char p[96];
+    snprintf(p, sizeof p, "%s/deviatoric_stress", g[q]);
+    stress[q] = lsph_file_has(r->f, p);
+  }
+  rc = sph_xdmf_write(xmf, path, n, k, g, t, stress, e);
+  free(g), free(t), free(stress);
   return rc;
 }
 

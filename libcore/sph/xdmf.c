@@ -7,7 +7,8 @@
 #include <string.h>
 
 int sph_xdmf_write(const char *xmf_path, const char *h5_path, size_t n, size_t count,
-                   const char *const *groups, const double *times, lsph_error *e) {
+                   const char *const *groups, const double *times, const int *stress,
+                   lsph_error *e) {
   const char *base = strrchr(h5_path, '/');
   base = base ? base + 1 : h5_path;
   char tmp[4096];
@@ -33,6 +34,16 @@ int sph_xdmf_write(const char *xmf_path, const char *h5_path, size_t n, size_t c
                   "     <DataItem Dimensions=\"%zu\" NumberType=\"Float\" Precision=\"8\" "
                   "Format=\"HDF\">%s:%s/%s</DataItem>\n    </Attribute>\n",
               scal[s], n, base, groups[k], scal[s]);
+    if (stress && stress[k]) {
+      fprintf(fp, "    <Attribute Name=\"deviatoric_stress\" AttributeType=\"Tensor6\" "
+                  "Center=\"Node\">\n     <DataItem Dimensions=\"%zu 6\" NumberType=\"Float\" "
+                  "Precision=\"8\" Format=\"HDF\">%s:%s/deviatoric_stress</DataItem>\n"
+                  "    </Attribute>\n", n, base, groups[k]);
+      fprintf(fp, "    <Attribute Name=\"yield_ratio\" AttributeType=\"Scalar\" "
+                  "Center=\"Node\">\n     <DataItem Dimensions=\"%zu\" NumberType=\"Float\" "
+                  "Precision=\"8\" Format=\"HDF\">%s:%s/yield_ratio</DataItem>\n"
+                  "    </Attribute>\n", n, base, groups[k]);
+    }
     fprintf(fp, "   </Grid>\n");
   }
   fprintf(fp, "  </Grid>\n </Domain>\n</Xdmf>\n");

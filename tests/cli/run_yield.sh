@@ -7,7 +7,13 @@
 #  - the deposit's height and run-out are within 15% of Lube et al. 2005
 #    (the issue's tolerance at L0/dp = 16; measure.py's references);
 #  - run 50% longer than it took to come to rest, the run-out and the height
-#    change by less than 2% (the issue's bound).
+#    change by less than 2% (the issue's bound);
+#  - the stress in the snapshots and the final state (docs/file-format.md):
+#    a Coulomb block (c = 5 kPa, phi = 40, on a 20-degree base) in 2D, whose
+#    plane is x-z, so the components xy and yz of the Tensor6 order (xx, xy,
+#    xz, yy, yz, zz) are exactly 0 and xz is not; sqrt(J2) never above the
+#    strength c + p tan(phi) (yield_ratio <= 1 + 1e-9); the XDMF sidecar
+#    names both for every state; a Cross run has neither.
 set -u
 RUN="$LSPH_BUILD/tools/lsph-run"
 CASE="$LSPH_BUILD/tools/lsph-case"
@@ -38,4 +44,39 @@ for m in runout height; do
   check "$m after 50% longer ($t_long s): $vl, within 2% of $v" \
     "awk -v a='${v:-nan}' -v b='${vl:-0}' 'BEGIN { d = b / a - 1; exit !(d < 0.02 && d > -0.02) }'"
 done
+
+"$CASE" incline --angle 30 --length 0.5 --height 0.2 --density 2000 --viscosity 0.1 \
+  --cohesion 5000 --friction-angle 40 -o "$T/cb.h5" || fail=1
+"$RUN" "$T/cb.h5" -q -j 1 --time 0.3 --snapshot-every 0.1 --rheology elastoplastic \
+  --basal-friction-angle 20 -o "$T/cb-ep.h5" || fail=1
+"$RUN" "$T/cb.h5" -q -j 1 --time 0.1 --snapshot-every 0.1 -o "$T/cb-cross.h5" || fail=1
+out=$("$PY" - "$T/cb-ep.h5" "$T/cb-cross.h5" <<'PY'
+import sys, h5py, numpy as np
+ep, cross = (h5py.File(p, "r") for p in sys.argv[1:3])
+bad = []
+groups = ["/run/snapshots/" + k for k in ep["/run/snapshots"]] + ["/run/final"]
+n = ep["/fluid/mass"].shape[0]
+for g in groups:
+    if "deviatoric_stress" not in ep[g] or "yield_ratio" not in ep[g]:
+        bad.append(g + ": no stress"); continue
+    s, y = ep[g]["deviatoric_stress"][()], ep[g]["yield_ratio"][()]
+    if s.shape != (n, 6) or y.shape != (n,):
+        bad.append("%s: shapes %s %s" % (g, s.shape, y.shape)); continue
+    if np.any(s[:, 1] != 0) or np.any(s[:, 4] != 0):
+        bad.append(g + ": xy or yz not 0 in the x-z plane")
+    if g != groups[0] and not np.any(s[:, 2] != 0):
+        bad.append(g + ": no xz shear on the incline")
+    if not (np.all(y >= 0) and y.max() <= 1 + 1e-9):
+        bad.append("%s: yield_ratio %g..%g" % (g, y.min(), y.max()))
+for g in ["/run/final"] + ["/run/snapshots/" + k for k in cross["/run/snapshots"]]:
+    if "deviatoric_stress" in cross[g] or "yield_ratio" in cross[g]:
+        bad.append("cross " + g + ": has a stress")
+print("; ".join(bad) if bad else "ok %d states, yield_ratio max %.12g" % (len(groups), ep["/run/final"]["yield_ratio"][()].max()))
+PY
+)
+check "stress in every elasto-plastic state, Tensor6 order, within the strength: $out" "[[ '$out' == ok* ]]"
+nstates=$("$PY" -c "import h5py,sys; print(len(h5py.File(sys.argv[1])['/run/snapshots']) + 1)" "$T/cb-ep.h5")
+check "the XDMF sidecar names the stress of all $nstates states" \
+  "[ \$(grep -c 'AttributeType=\"Tensor6\"' '$T/cb-ep.h5.xmf') = '$nstates' ] && [ \$(grep -c 'yield_ratio</DataItem>' '$T/cb-ep.h5.xmf') = '$nstates' ]"
+check "a Cross run's sidecar has none" "! grep -q 'Tensor6\|yield_ratio' '$T/cb-cross.h5.xmf'"
 exit $fail

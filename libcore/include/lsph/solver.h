@@ -135,6 +135,15 @@ int lsph_sim_advance_to(lsph_sim *s, double t, lsph_error *e);
 /* The particles in their original order: which 0 the current state, 1 the
  * last state that passed the guards (differs only after a blow-up). */
 int lsph_sim_fluid(const lsph_sim *s, int which, lsph_fluid *out);
+/* The elasto-plastic model's stress, in the same order and for the same
+ * state as lsph_sim_fluid: stress[6 i + k] the deviatoric stress of
+ * particle i in XDMF's Tensor6 order (xx, xy, xz, yy, yz, zz), Pa, and
+ * yield[i] = sqrt(J2) / (c + p tan(phi)) of its material, 1 on the yield
+ * surface (its largest value; below it the mass is elastic). Either
+ * pointer may be NULL. LSPH_EUSAGE when the run is not elasto-plastic. */
+int lsph_sim_is_plastic(const lsph_sim *s);
+int lsph_sim_plastic_state(const lsph_sim *s, int which, double *stress, double *yield,
+                           lsph_error *e);
 
 typedef struct lsph_sim_stats {
   double time, dt;         /* current time; the step about to be taken (or last) */
