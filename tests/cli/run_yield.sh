@@ -13,7 +13,15 @@
 #    plane is x-z, so the components xy and yz of the Tensor6 order (xx, xy,
 #    xz, yy, yz, zz) are exactly 0 and xz is not; sqrt(J2) never above the
 #    strength c + p tan(phi) (yield_ratio <= 1 + 1e-9); the XDMF sidecar
-#    names both for every state; a Cross run has neither.
+#    names both for every state; a Cross run has neither;
+#  - the cohesive cut (2D, phi = 0, a column 0.1 m wide and H = 0.2 m high
+#    against a wall, one face free, dp = 0.0125, a base that holds:
+#    --basal-friction-angle 45): it stands for 1 s (no particle moves 2 dp)
+#    at c = 1.05 rho g H / 2.67, 5% above Terzaghi's (1943) critical height
+#    with tension cracks, which a material without mean tension must reach,
+#    and fails (half its particles move more than 2 dp) at c = 0.9 rho g H /
+#    3.85, 10% below the slip-circle height of a material with tensile
+#    strength, which none can exceed (docs/validation.md, rung 8).
 set -u
 RUN="$LSPH_BUILD/tools/lsph-run"
 CASE="$LSPH_BUILD/tools/lsph-case"
@@ -79,4 +87,26 @@ nstates=$("$PY" -c "import h5py,sys; print(len(h5py.File(sys.argv[1])['/run/snap
 check "the XDMF sidecar names the stress of all $nstates states" \
   "[ \$(grep -c 'AttributeType=\"Tensor6\"' '$T/cb-ep.h5.xmf') = '$nstates' ] && [ \$(grep -c 'yield_ratio</DataItem>' '$T/cb-ep.h5.xmf') = '$nstates' ]"
 check "a Cross run's sidecar has none" "! grep -q 'Tensor6\|yield_ratio' '$T/cb-cross.h5.xmf'"
+
+# cut C: the share of particles that moved more than 2 dp in 1 s
+cut() {
+  "$CASE" column --column 0.1 --aspect 2 --density 2000 --viscosity 1 --cohesion "$1" \
+    --friction-angle 0 --dp 0.0125 -o "$T/cut.h5" 2>/dev/null &&
+    "$RUN" "$T/cut.h5" -q -j 1 --rheology elastoplastic --basal-friction-angle 45 --time 1 \
+      -o "$T/cut-run.h5" && "$PY" - "$T/cut-run.h5" <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r")
+d = np.linalg.norm(f["/run/final/position"][()] - f["/fluid/position"][()], axis=1)
+print("%.4f" % np.mean(d > 2 * 0.0125))
+PY
+}
+gh=$(awk 'BEGIN { printf "%.6f", 2000 * 9.81 * 0.2 }')
+c_hi=$(awk -v g="$gh" 'BEGIN { printf "%.1f", 1.05 * g / 2.67 }')
+c_lo=$(awk -v g="$gh" 'BEGIN { printf "%.1f", 0.9 * g / 3.85 }')
+moved=$(cut "$c_hi")
+check "a cut 5% stronger than Terzaghi's cracked critical height stands (c = $c_hi Pa: share moved ${moved:-?})" \
+  "[ '${moved:-1}' = 0.0000 ]"
+moved=$(cut "$c_lo")
+check "a cut 10% weaker than the slip-circle height fails (c = $c_lo Pa: share moved ${moved:-?})" \
+  "awk -v m='${moved:-0}' 'BEGIN { exit !(m > 0.5) }'"
 exit $fail
