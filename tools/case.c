@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "lsph/box.h"
+#include "lsph/hydrostatic.h"
 #include "lsph/material.h"
 #include "lsph/pipefile.h"
 #include "tool_common.h"
@@ -134,7 +135,7 @@ int main(int argc, char **argv) {
   lsph_fluid f = {0};
   lsph_error e = {0};
   int rc = 0;
-  const double g = 9.81;
+  const double g = LSPH_GRAVITY;
   if (!strcmp(scene, "tank")) {
     double W = width > 0 ? width : 1.0, H = height > 0 ? height : 1.0;
     double size[3] = {W, W, 0}, lo[3] = {0, 0, 0}, fs[3] = {W, W, H};

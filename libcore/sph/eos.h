@@ -6,7 +6,11 @@
 
 #include <math.h>
 
-#define SPH_GAMMA 7.0
+#include "lsph/hydrostatic.h"
+
+/* gamma, and the inverse below, are lsph/hydrostatic.h's, which seed uses
+ * for the initial state: one definition of the law */
+#define SPH_GAMMA LSPH_TAIT_GAMMA
 
 static inline double sph_pow7(double x) {
   double x2 = x * x;
@@ -17,10 +21,12 @@ static inline double sph_eos_pressure(double rho, double rho0, double c0) {
   return c0 * c0 * rho0 / SPH_GAMMA * (sph_pow7(rho / rho0) - 1.0);
 }
 
+/* the inverse, with the base of the power floored at 1e-6 (a tension the
+ * EOS cannot give) */
 static inline double sph_eos_density(double p, double rho0, double c0) {
   double b = 1.0 + SPH_GAMMA * p / (rho0 * c0 * c0);
-  if (b < 1e-6) b = 1e-6;
-  return rho0 * pow(b, 1.0 / SPH_GAMMA);
+  if (b < 1e-6) return rho0 * pow(1e-6, 1.0 / SPH_GAMMA);
+  return lsph_tait_density(rho0, c0, p);
 }
 
 static inline double sph_eos_sound(double rho, double rho0, double c0) {

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "eos.h"
+#include "lsph/hydrostatic.h"
 #include "plasticity.h"
 #include "state.h"
 
@@ -32,7 +33,7 @@ void lsph_solver_defaults(lsph_solver_controls *c) {
   c->integrator = LSPH_INTEGRATOR_PEC;
   c->delta_xi = 0.1;
   c->delta_eps = 0.01;
-  c->gravity = 9.81;
+  c->gravity = LSPH_GRAVITY;
   c->density_band = 0.3;
   c->dt_floor = 1e-6;
   c->pairing_limit = 0.0;
