@@ -64,6 +64,7 @@ cli_tests = {
   'run_target': 'cli/run_target.sh',
   'run_rest': 'cli/run_rest.sh',
   'run_yield': 'cli/run_yield.sh',
+  'xdmf': 'cli/xdmf.sh',
   'field_incline': 'cli/field_incline.sh',
   'terrain_holds': 'cli/terrain_holds.sh',
   'cli_case': 'cli/case.sh',

@@ -131,33 +131,27 @@ static int write_run(run_ctx *r, const char *status, int final, lsph_error *e) {
   return LSPH_OK;
 }
 
+/* The run file, with what its XDMF sidecar reads, and beside a file on disk
+ * the sidecar itself (libcore/sph/xdmf.c). */
 static int save(run_ctx *r, const char *path, lsph_error *e) {
-  int rc = lsph_file_save(r->f, path, e);
-  if (rc || !strcmp(path, "-")) return rc;
-  char xmf[4096];
-  snprintf(xmf, sizeof xmf, "%s.xmf", path);
-  size_t n = r->s->f.n;
   const char **g = malloc((r->ngroups + 1) * sizeof *g);
   double *t = malloc((r->ngroups + 1) * sizeof *t);
   if (!g || !t) {
     free(g), free(t);
     return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
   }
-  int *stress = malloc((r->ngroups + 1) * sizeof *stress);
-  if (!stress) {
-    free(g), free(t);
-    return lsph_fail(e, LSPH_ENOMEM, "run: out of memory");
-  }
   size_t k = 0;
   for (; k < r->ngroups; k++) g[k] = r->groups[k], t[k] = r->times[k];
   if (lsph_file_has(r->f, "/run/final")) g[k] = "/run/final", t[k] = r->s->time, k++;
-  for (size_t q = 0; q < k; q++) { /* a resumed file's older states may lack it */
-    char p[96];
-    snprintf(p, sizeof p, "%s/deviatoric_stress", g[q]);
-    stress[q] = lsph_file_has(r->f, p);
+  sph_xdmf_layout lay;
+  int rc = sph_xdmf_datasets(r->f, k, g, &lay, e);
+  if (!rc) rc = lsph_file_save(r->f, path, e);
+  if (!rc && strcmp(path, "-")) {
+    char xmf[4096];
+    snprintf(xmf, sizeof xmf, "%s.xmf", path);
+    rc = sph_xdmf_write(r->f, xmf, path, &lay, k, g, t, e);
   }
-  rc = sph_xdmf_write(xmf, path, n, k, g, t, stress, e);
-  free(g), free(t), free(stress);
+  free(g), free(t);
   return rc;
 }
 

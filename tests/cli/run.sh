@@ -37,7 +37,7 @@ check "dry run exits 0 and reports" "[ $rc -eq 0 ] && grep -q 'fluid particles' 
 check "run through a pipe" "[ $rc -eq 0 ] && h5ls '$T/pipe.h5/run/final' >/dev/null 2>&1"
 OMP_NUM_THREADS=2 "$RUN" "$T/db.h5" --time 0.1 --snapshot-every 0.05 -q -o "$T/db_run.h5"; rc=$?
 check "file run with snapshots" "[ $rc -eq 0 ] && h5ls '$T/db_run.h5/run/snapshots' | grep -c Group | grep -q 3"
-check "XDMF sidecar" "grep -q 'db_run.h5:/run/snapshots/000000/position' '$T/db_run.h5.xmf'"
+check "XDMF sidecar" "grep -q 'db_run.h5:/run/snapshots/000000/absolute_position' '$T/db_run.h5.xmf'"
 check "series recorded" "h5ls '$T/db_run.h5/run/series' | grep -q front_position"
 
 # restart equals uninterrupted (1 thread: identical bytes of the state)

@@ -13,7 +13,7 @@
 #    plane is x-z, so the components xy and yz of the Tensor6 order (xx, xy,
 #    xz, yy, yz, zz) are exactly 0 and xz is not; sqrt(J2) never above the
 #    strength c + p tan(phi) (yield_ratio <= 1 + 1e-9); the XDMF sidecar
-#    names both for every state; a Cross run has neither.
+#    names both at every time step; a Cross run has neither.
 set -u
 RUN="$LSPH_BUILD/tools/lsph-run"
 CASE="$LSPH_BUILD/tools/lsph-case"
@@ -75,8 +75,9 @@ print("; ".join(bad) if bad else "ok %d states, yield_ratio max %.12g" % (len(gr
 PY
 )
 check "stress in every elasto-plastic state, Tensor6 order, within the strength: $out" "[[ '$out' == ok* ]]"
-nstates=$("$PY" -c "import h5py,sys; print(len(h5py.File(sys.argv[1])['/run/snapshots']) + 1)" "$T/cb-ep.h5")
-check "the XDMF sidecar names the stress of all $nstates states" \
-  "[ \$(grep -c 'AttributeType=\"Tensor6\"' '$T/cb-ep.h5.xmf') = '$nstates' ] && [ \$(grep -c 'yield_ratio</DataItem>' '$T/cb-ep.h5.xmf') = '$nstates' ]"
+nsnap=$("$PY" -c "import h5py,sys; print(len(h5py.File(sys.argv[1])['/run/snapshots']))" "$T/cb-ep.h5")
+nsteps=$(grep -c '<Time ' "$T/cb-ep.h5.xmf")
+check "the XDMF sidecar names the stress of all $nsteps time steps (the $nsnap snapshots, and /run/final when later)" \
+  "[ '$nsteps' -ge '$nsnap' ] && [ \$(grep -c 'AttributeType=\"Tensor6\"' '$T/cb-ep.h5.xmf') = '$nsteps' ] && [ \$(grep -c 'yield_ratio</DataItem>' '$T/cb-ep.h5.xmf') = '$nsteps' ]"
 check "a Cross run's sidecar has none" "! grep -q 'Tensor6\|yield_ratio' '$T/cb-cross.h5.xmf'"
 exit $fail
