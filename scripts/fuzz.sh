@@ -142,17 +142,17 @@ if [ "$parallel" -eq 1 ]; then
 else
   for t in "${targets[@]}"; do fuzz_one "$t"; done
 fi
-# A finding whose first frame outside the sanitizers is inside libhdf5 is
-# HDF5's own (1.10.8's object-header decoding, docs/bad-input.md): lsph
-# cannot fix it there, so it is moved to crashes/TARGET/hdf5/ with its
-# stack and reported, not counted.
-first_frame() { # FILE: the module or function of the first frame that is not the sanitizers'
+# A finding whose first frame in lsph's sources or in libhdf5 is in libhdf5
+# (the sanitizers' interceptors and libc skipped) is HDF5's own (1.10.8's
+# object-header decoding, docs/bad-input.md): lsph cannot fix it there, so
+# it is moved to crashes/TARGET/hdf5/ with that frame and reported, not
+# counted. Look at them all the same: a size lsph could have checked before
+# calling HDF5 is lsph's to fix (dataset-type-size-corrupt.h5 was one).
+first_frame() { # FILE: the first frame in lsph's sources or in libhdf5
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     timeout 120 "$out/fuzz_$1" -rss_limit_mb=2048 -malloc_limit_mb=2048 "$2" 2>&1 |
-    grep -E '^ +#[0-9]+ 0x' |
-    grep -v -E ' in (__interceptor_|__asan|__sanitizer|__ubsan|fuzzer::|malloc|calloc|realloc|free|operator new)' |
-    head -1
+    grep -E '^ +#[0-9]+ 0x' | grep -E '/(libcore|tools|tests)/[^ ]+\.(c|h|cpp):|libhdf5' | head -1
 }
 found=0
 i=0

@@ -133,7 +133,11 @@ foreach f : run_command('sh', '-c',
     bad_text += files('data/bad' / f)
   endif
 endforeach
-test('fuzz_replay_pipefile', replay_pipefile, args: bad_h5, env: test_env, suite: 'cli')
+# under the sanitizers an allocation over 2 GB is a finding too (as it is to
+# the fuzzer): no kept input needs one
+replay_env = test_env
+replay_env.set('ASAN_OPTIONS', 'detect_leaks=0:exitcode=86:max_allocation_size_mb=2048')
+test('fuzz_replay_pipefile', replay_pipefile, args: bad_h5, env: replay_env, suite: 'cli')
 test('fuzz_replay_text_inputs', replay_text, args: ['--pick-by-extension'] + bad_text,
   env: test_env, suite: 'cli')
 

@@ -21,6 +21,9 @@
 struct lsph_file {
   hid_t fid;
   char *name;
+  /* bytes of the image it was loaded from (0: a new file): a bound on what
+   * it can hold that a corrupt superblock cannot raise */
+  size_t loaded_bytes;
 };
 
 static const char hdf5_signature[8] = {'\211', 'H', 'D', 'F', '\r', '\n', '\032', '\n'};
@@ -320,6 +323,9 @@ static size_t type_size(enum lsph_type t) {
 static hsize_t image_size(lsph_file *f) {
   hsize_t sz = 0;
   if (H5Fget_filesize(f->fid, &sz) < 0) sz = 0;
+  /* a loaded file's size as HDF5 gives it comes from its superblock (the
+   * end of the allocated space), which a corrupt file can make huge */
+  if (f->loaded_bytes && (sz == 0 || sz > f->loaded_bytes)) sz = f->loaded_bytes;
   return sz;
 }
 
@@ -348,6 +354,16 @@ static int dataset_count(lsph_file *f, hid_t d, const char *path, int r,
     if (st) return st;
     c *= n;
   }
+  /* every row of a pipeline table holds at least one value of a byte or
+   * more, so no dimension can exceed the file's bytes, even where another
+   * is 0 (a corrupt file declared 1.2e8 rows of 0 columns, and the reader
+   * sized its particle arrays by the rows) */
+  for (int i = 0; i < r; i++)
+    if (hd[i] > image_size(f))
+      return lsph_fail(e, LSPH_EDATA,
+                       "%s: dataset %s declares %llu rows or columns, more than the file "
+                       "holds bytes (truncated or corrupt)",
+                       f->name, path, (unsigned long long)hd[i]);
   if (c) {
     hsize_t stored = H5Dget_storage_size(d), need = c * esz, have = image_size(f);
     if (stored < need || need > have)
@@ -587,6 +603,7 @@ int lsph_file_load(const char *path, lsph_file **out, lsph_error *e) {
     return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", name);
   }
   f->fid = fid;
+  f->loaded_bytes = len;
   if ((st = check_format(f, e))) {
     lsph_file_close(f);
     return st;
