@@ -16,7 +16,9 @@ export OMP_WAIT_POLICY ?= passive
 RUN_OPTIONS ?= --until-rest --max-time 150 --snapshot-every 5 --rheology $(RHEOLOGY)
 
 # 2D profile for the sensitivity sweep: a line down the flow path (output
-# CRS), the source's stretch along it (m), spacing, simulated time
+# CRS), the source's stretch along it (m), spacing, simulated time. The
+# profile runs down the east flank (data/east-flank.geojson, the release of
+# the sweep's recorded results in data/README.md), not the 3D study's source
 PROFILE ?= 748200,4045425,751800,4045425
 PROFILE_SOURCE ?= 150,550
 PROFILE_SPACING ?= 5
@@ -31,9 +33,10 @@ SWEEP_RHEOLOGY ?= cross
 
 all: $(OUT)/summary.json
 
-$(OUT)/terrain.h5: $(DEM)
+$(OUT)/terrain.h5: $(DEM) $(RELEASE)
 	@mkdir -p $(OUT)
-	$(LSPH)lsph-dem2bnd $(DEM) --t_srs $(CRS) --window $(WINDOW) -s $(SPACING) -o $@
+	$(LSPH)lsph-dem2bnd $(DEM) --t_srs $(CRS) --reach $(RELEASE) --reach-thickness $(THICKNESS) \
+	  -s $(SPACING) -o $@
 
 $(OUT)/seeded.h5: $(OUT)/terrain.h5 $(RELEASE) $(MATERIAL)
 	$(LSPH)lsph-seed $< --release $(RELEASE) --thickness $(THICKNESS) --material $(MATERIAL) -o $@

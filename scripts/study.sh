@@ -19,10 +19,10 @@ say() { printf 'study: %s\n' "$*" >&2; }
 [ -f "$DEM" ] || scripts/default-scene.sh "$DEM"
 mkdir -p "$out"
 
-say "terrain: $DEM at $SPACING m in $CRS, window $WINDOW; source: $RELEASE, $THICKNESS m of $MATERIAL ($RHEOLOGY)"
+say "terrain: $DEM at $SPACING m in $CRS, cut to the release's reach; source: $RELEASE, $THICKNESS m of $MATERIAL ($RHEOLOGY)"
 rm -f "$out/run.h5"
 run_status=0
-"$bin/lsph-dem2bnd" "$DEM" --t_srs "$CRS" --window "$WINDOW" -s "$SPACING" |
+"$bin/lsph-dem2bnd" "$DEM" --t_srs "$CRS" --reach "$RELEASE" --reach-thickness "$THICKNESS" -s "$SPACING" |
   "$bin/lsph-seed" --release "$RELEASE" --thickness "$THICKNESS" --material "$MATERIAL" |
   "$bin/lsph-run" --until-rest --max-time 150 --snapshot-every 5 --rheology "$RHEOLOGY" \
     -o "$out/run.h5" || run_status=$?
@@ -32,6 +32,14 @@ run_status=0
 "$bin/lsph-post" "$out/run.h5" --json --rasters "$out/rasters" --outline "$out/deposit.geojson" \
   --plots "$out/plots" --series "$out/series.tsv" > "$out/summary.json"
 
+# the answer, from the summary's keys (docs/post.md)
+key() { sed -n "s/^ *\"$1\": *\"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}\$/\1/p" "$out/summary.json"; }
+say "$(awk -v l="$(key runout_m)" -v h="$(key fall_height_m)" -v hl="$(key h_over_l)" \
+  -v a="$(key deposit_area_m2)" -v v="$(key deposit_volume_m3)" -v v0="$(key source_volume_m3)" \
+  -v th="$(key max_thickness_m)" -v t="$(key end_time_s)" -v st="$(key run_status)" 'BEGIN {
+  printf "run-out %.0f m, fall height %.0f m (H/L %.2f); deposit %.3g km^2, %.3g m^3 of the %.3g m^3 released, up to %.1f m thick; ",
+    l, h, hl, a / 1e6, v, v0, th
+  if (st == "rest") printf "at rest at t = %.1f s", t; else printf "not at rest at t = %.1f s (%s)", t, st }')"
 say "summary: $out/summary.json"
 say "rasters (GeoTIFF, $CRS): $out/rasters/; deposit outline (GeoJSON): $out/deposit.geojson"
 say "ParaView: $out/run.h5.xmf"

@@ -7,7 +7,8 @@
 #  - incline: lsph-case incline --dim 3 (240 particles), the elasto-plastic model (stress, the
 #    friction bound on the plate), 150 steps;
 #  - default-scene: the default scene's DEM (scripts/default-scene.sh) cut to
-#    1 km around its release, lsph-dem2bnd at 20 m, lsph-seed, then lsph-run
+#    1 km around the east-flank release (data/east-flank.geojson, copied in
+#    as release.geojson), lsph-dem2bnd at 20 m, lsph-seed, then lsph-run
 #    with the main job's elasto-plastic model for 100 steps (terrain hold,
 #    the maxima rasters, a snapshot), and lsph-post's report, rasters and
 #    outline of it.
@@ -51,7 +52,8 @@ fingerprint() {
 scenes() {
   local d=$1 j=$2
   export OMP_NUM_THREADS=$j
-  cp "$T/dem.tif" "$SRC/data/release.geojson" "$SRC/data/materials/shuicheng.toml" "$d/" &&
+  cp "$T/dem.tif" "$SRC/data/materials/shuicheng.toml" "$d/" &&
+    cp "$SRC/data/east-flank.geojson" "$d/release.geojson" &&
     cd "$d" || return 1
   "$B/lsph-case" dam-break --column 0.2 --dp 0.02 -o dam-break-2d.case.h5 &&
     "$B/lsph-run" dam-break-2d.case.h5 -j "$j" -q --max-steps 300 -o dam-break-2d.run.h5 &&

@@ -53,13 +53,15 @@ rc=$?
   ok "truncated pipe refused" || bad "truncated pipe: rc $rc, $(cat err)"
 
 # ---- the real DEM of the default scene ----------------------------------------
+# with the east-flank release (data/README.md, "The east-flank scene"): an
+# axis-aligned rectangle, whose columns this test counts
 if ! "$S/scripts/default-scene.sh" "$T/jacksboro.tif" 2> scene.err; then
   bad "default scene DEM: $(cat scene.err)"
 else
   . "$S/data/scene.env"
   "$B/lsph-dem2bnd" jacksboro.tif --t_srs "$CRS" --window 748100,4044900,749700,4045900 \
     -s 20 -q -o jt.h5 &&
-    "$B/lsph-seed" jt.h5 --release "$S/$RELEASE" --thickness 40 --material "$S/$MATERIAL" \
+    "$B/lsph-seed" jt.h5 --release "$S/data/east-flank.geojson" --thickness 40 --material "$S/$MATERIAL" \
       -o js.h5 2> seed.err &&
     "$B/lsph-run" js.h5 -q --time 1 -o jr.h5 &&
     "$B/lsph-post" jr.h5 --json > real.json 2> real.err || bad "real DEM pipeline: $(cat real.err)"
