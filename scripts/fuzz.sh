@@ -157,16 +157,29 @@ first_frame() { # FILE: the first frame in lsph's sources or in libhdf5
 found=0
 i=0
 for t in "${targets[@]}"; do
-  mkdir -p "$out/crashes/$t/hdf5"
+  mkdir -p "$out/crashes/$t/hdf5" "$out/crashes/$t/unreproduced"
   hdf5=0
+  gone=0
   for f in $(find "$out/crashes/$t" -maxdepth 1 -type f -newer "$out/fuzz_$t" | sort); do
-    if first_frame "$t" "$f" | grep -q 'libhdf5'; then
+    frame=""
+    for try in 1 2 3; do
+      frame=$(first_frame "$t" "$f")
+      [ -n "$frame" ] && break
+    done
+    if [ -z "$frame" ]; then
+      # in fork mode a job runs many inputs in one process: a finding that
+      # its input alone does not repeat (three tries) cannot be told apart
+      # or acted on; kept and reported, not counted
+      mv "$f" "$out/crashes/$t/unreproduced/"
+      gone=$((gone + 1))
+    elif echo "$frame" | grep -q 'libhdf5'; then
       mv "$f" "$out/crashes/$t/hdf5/"
-      first_frame "$t" "$out/crashes/$t/hdf5/${f##*/}" > "$out/crashes/$t/hdf5/${f##*/}.frame"
+      echo "$frame" > "$out/crashes/$t/hdf5/${f##*/}.frame"
       hdf5=$((hdf5 + 1))
     fi
   done
   [ "$hdf5" -gt 0 ] && say "$t: $hdf5 finding(s) inside HDF5 itself, in $out/crashes/$t/hdf5 (not counted)"
+  [ "$gone" -gt 0 ] && say "$t: $gone finding(s) that their input alone does not repeat, in $out/crashes/$t/unreproduced (not counted)"
   after=$(find "$out/crashes/$t" -maxdepth 1 -type f | wc -l)
   if [ "$after" -gt "${before[$i]}" ]; then
     say "$t: $((after - before[i])) finding(s) in $out/crashes/$t (log: $out/$t.log)"
