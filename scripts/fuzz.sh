@@ -152,7 +152,8 @@ first_frame() { # FILE: the first frame in lsph's sources or in libhdf5
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     timeout 120 "$out/fuzz_$1" -rss_limit_mb=2048 -malloc_limit_mb=2048 "$2" 2>&1 |
-    grep -E '^ +#[0-9]+ 0x' | grep -E '/(libcore|tools|tests)/[^ ]+\.(c|h|cpp):|libhdf5' | head -1
+    grep -E '^ +#[0-9]+ 0x' | grep -E '/(libcore|tools|tests)/[^ ]+\.(c|h|cpp):|libhdf5' | head -1 ||
+    true # the target's crash and grep's no-match are answers here, not errors (set -e)
 }
 found=0
 i=0
