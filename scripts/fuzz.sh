@@ -13,7 +13,8 @@
 #   pipefile     lsph_file_load and every reader of the pipeline file
 #   options      the shared option parsers (numbers, integers, lists)
 #   text_inputs  material presets and surface meshes (.obj, .stl, .ply)
-# Installs clang when missing (as root or through sudo). Builds in
+# Installs clang and its libFuzzer runtime when missing (as root or through
+# sudo). Builds in
 # build-fuzz/ (LSPH_FUZZ_DIR), keeps each target's corpus there, and writes
 # what crashes, leaks memory without bound or hangs to
 # build-fuzz/crashes/TARGET/.
@@ -37,11 +38,19 @@ targets=("$@")
 out=${LSPH_FUZZ_DIR:-build-fuzz}
 say() { printf 'fuzz: %s\n' "$*" >&2; }
 
-if ! command -v clang >/dev/null || ! command -v clang++ >/dev/null; then
+# clang and its libFuzzer runtime (libclang-rt-dev, only recommended by
+# clang): installed when a trivial target does not build
+fuzzer_ok() {
+  command -v clang >/dev/null && command -v clang++ >/dev/null &&
+    printf 'int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return 0; }\n' |
+      clang -fsanitize=fuzzer -x c - -o /dev/null 2>/dev/null
+}
+if ! fuzzer_ok; then
   if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
-  say "installing clang"
+  say "installing clang and its libFuzzer runtime"
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends clang >&2
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+    clang libclang-rt-dev >&2
 fi
 # the normal build makes the seed inputs
 scripts/setup.sh
