@@ -21,13 +21,17 @@ CHECK="$S/tests/cli/xdmf_structure.py"
 export OMP_NUM_THREADS=1
 cd "$T" || exit 1
 
-awk 'BEGIN { print "ncols 40"; print "nrows 20"; print "xllcorner 600000";
-  print "yllcorner 5000000"; print "cellsize 2"; print "NODATA_value -9999";
-  for (r = 0; r < 20; r++) { line = "";
-    for (c = 0; c < 40; c++) { x = 2 * c + 1; z = x < 50 ? (50 - x) * 0.57735 : 0;
-      line = line sprintf("%s%.4f", c ? " " : "", 100 + z) }
-    print line } }' > slope.asc
-gdal_translate -q -a_srs EPSG:32633 slope.asc slope.tif || fail=1
+# a 30-degree slope ending in a flat, 40 x 20 cells of 2 m (the cli tests'
+# GDAL writer)
+/usr/bin/python3 - <<'PY' || fail=1
+import sys, os
+import numpy as np
+sys.path.insert(0, os.path.join(os.environ["LSPH_SOURCE"], "tests", "cli"))
+from synthetic_dem import write_geotiff
+x = 2 * np.arange(40) + 1.0
+z = 100 + np.where(x < 50, (50 - x) * 0.57735, 0.0)
+write_geotiff("slope.tif", np.tile(z, (20, 1)), 600000, 5000040, 2, epsg=32633)
+PY
 cat > src.geojson <<'GJ'
 { "type": "FeatureCollection",
   "crs": { "type": "name", "properties": { "name": "urn:ogc:def:crs:EPSG::32633" } },
