@@ -17,8 +17,6 @@
 #include "state.h"
 #include "xdmf.h"
 
-/* components of a stress written to a file (Tensor6) */
-#define T_STRESS 6
 
 static double wall_now(void) {
   struct timespec ts;
@@ -60,11 +58,11 @@ static int note_group(run_ctx *r, const char *g, double t) {
 /* The elasto-plastic model's stress beside a state (docs/file-format.md):
  * GROUP/deviatoric_stress (n x 6, Tensor6 order) and GROUP/yield_ratio. */
 static int write_stress(run_ctx *r, const char *group, int which, size_t n, lsph_error *e) {
-  double *st = malloc((n ? n : 1) * T_STRESS * sizeof *st), *y = malloc((n ? n : 1) * sizeof *y);
+  double *st = malloc((n ? n : 1) * T_N * sizeof *st), *y = malloc((n ? n : 1) * sizeof *y);
   int rc = !st || !y ? lsph_fail(e, LSPH_ENOMEM, "run: out of memory")
                      : lsph_sim_plastic_state(r->s, which, st, y, e);
   char p[96];
-  size_t d2[2] = {n, T_STRESS}, d1[1] = {n};
+  size_t d2[2] = {n, T_N}, d1[1] = {n};
   snprintf(p, sizeof p, "%s/deviatoric_stress", group);
   if (!rc)
     rc = lsph_file_write_array(r->f, p, LSPH_F64, 2, d2, st, "Pa",
