@@ -104,7 +104,17 @@ static int open_layer(const char *path, const char *driver, const char *layer,
     }
     OSRSetAxisMappingStrategy(srs, OAMS_TRADITIONAL_GIS_ORDER);
   }
-  OGRLayerH lyr = GDALDatasetCreateLayer(ds, layer, srs, type, NULL);
+  /* GeoJSON is RFC 7946's: WGS 84 lon/lat, no "crs" member; the driver
+     reprojects from srs (7 decimals, ~1 cm) */
+  int geojson = !strcmp(driver, "GeoJSON");
+  if (geojson && !srs) {
+    GDALClose(ds);
+    unlink(path);
+    return lsph_fail(e, LSPH_EDATA, "%s: the run has no CRS, and GeoJSON (RFC 7946) is "
+                     "lon/lat: write a .gpkg", path);
+  }
+  char *rfc7946[] = {"RFC7946=YES", NULL};
+  OGRLayerH lyr = GDALDatasetCreateLayer(ds, layer, srs, type, geojson ? rfc7946 : NULL);
   if (srs) OSRDestroySpatialReference(srs);
   int ok = lyr != NULL;
   for (int i = -1; ok && i < nfields; i++) {

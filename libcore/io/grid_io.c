@@ -60,6 +60,102 @@ static char *srs_wkt(OGRSpatialReferenceH s) {
   return d;
 }
 
+/* The minimum OSRFindMatches confidence taken as "the same CRS": PROJ
+ * gives 100 to an equivalent CRS of the same name, 90 to an equivalent one
+ * whose name differs, and less to CRSs that are merely alike (a projected
+ * CRS whose axes come in the other order scores 50, a similar name 25). */
+#define CRS_MATCH_CONFIDENCE 90
+
+/* The one EPSG code GDAL's matching finds for s at CRS_MATCH_CONFIDENCE or
+ * above; 0 for none, -1 for several. */
+static int epsg_match(OGRSpatialReferenceH s) {
+  int n = 0, *conf = NULL, code = 0;
+  OGRSpatialReferenceH *m = OSRFindMatches(s, NULL, &n, &conf);
+  for (int i = 0; m && i < n && code >= 0; i++) {
+    const char *a = OSRGetAuthorityName(m[i], NULL);
+    const char *c = OSRGetAuthorityCode(m[i], NULL);
+    if (conf[i] < CRS_MATCH_CONFIDENCE || !a || !c || strcmp(a, "EPSG") || atoi(c) <= 0)
+      continue;
+    code = code && atoi(c) != code ? -1 : atoi(c);
+  }
+  if (m) OSRFreeSRSArray(m);
+  CPLFree(conf);
+  return code;
+}
+
+/* s itself when it has an authority code or no unambiguous EPSG match;
+ * else a new CRS: the EPSG entry equivalent to s, *epsg its code. A
+ * projected CRS is matched as it is first, then with its two axes swapped:
+ * GDAL writes GeoTIFFs easting first, and EPSG defines some CRSs (MGI /
+ * Austria Lambert, EPSG:31287) northing first; the data's axis order stays
+ * easting first (every lsph CRS uses the GIS order). The caller destroys a
+ * returned CRS that is not s. */
+static OGRSpatialReferenceH srs_identified(OGRSpatialReferenceH s, int *epsg) {
+  *epsg = 0;
+  const char *auth = OSRGetAuthorityName(s, NULL);
+  if (auth) {
+    const char *code = OSRGetAuthorityCode(s, NULL);
+    if (!strcmp(auth, "EPSG") && code) *epsg = atoi(code);
+    return s;
+  }
+  int code = epsg_match(s);
+  if (code == 0 && OSRIsProjected(s) && OSRGetAxesCount(s) == 2) {
+    OGRAxisOrientation o0, o1;
+    const char *a0 = OSRGetAxis(s, "PROJCS", 0, &o0), *a1 = OSRGetAxis(s, "PROJCS", 1, &o1);
+    OGRSpatialReferenceH w = a0 && a1 ? OSRClone(s) : NULL;
+    if (w) {
+      char n0[64], n1[64];
+      snprintf(n0, sizeof n0, "%s", a0);
+      snprintf(n1, sizeof n1, "%s", a1);
+      if (OSRSetAxes(w, "PROJCS", n1, o1, n0, o0) == OGRERR_NONE) code = epsg_match(w);
+      OSRDestroySpatialReference(w);
+    }
+  }
+  if (code <= 0) return s;
+  OGRSpatialReferenceH id = OSRNewSpatialReference(NULL);
+  if (OSRImportFromEPSG(id, code) != OGRERR_NONE) {
+    OSRDestroySpatialReference(id);
+    return s;
+  }
+  OSRSetAxisMappingStrategy(id, OAMS_TRADITIONAL_GIS_ORDER);
+  *epsg = code;
+  return id;
+}
+
+/* Replace *s by its identified EPSG CRS (srs_identified); the code when
+ * it was replaced, else 0. */
+static int srs_identify(OGRSpatialReferenceH *s) {
+  int code = 0;
+  OGRSpatialReferenceH id = *s ? srs_identified(*s, &code) : NULL;
+  if (!id || id == *s) return 0;
+  OSRDestroySpatialReference(*s);
+  *s = id;
+  return code;
+}
+
+char *lsph_crs_with_epsg(const char *wkt, int *epsg) {
+  if (epsg) *epsg = 0;
+  if (!wkt) return NULL;
+  gdal_init();
+  CPLPushErrorHandler(CPLQuietErrorHandler);
+  OGRSpatialReferenceH s = srs_new(wkt);
+  char *w = NULL;
+  if (s) {
+    int code = 0;
+    OGRSpatialReferenceH id = srs_identified(s, &code);
+    if (id != s) {
+      w = srs_wkt(id);
+      OSRDestroySpatialReference(id);
+      if (w && epsg) *epsg = code;
+    } else if (epsg) {
+      *epsg = code;
+    }
+    OSRDestroySpatialReference(s);
+  }
+  CPLPopErrorHandler();
+  return w ? w : dup_str(wkt);
+}
+
 char *lsph_crs_wkt_from_user(const char *text, const char *what, lsph_error *e) {
   gdal_init();
   CPLPushErrorHandler(CPLQuietErrorHandler);
@@ -562,6 +658,13 @@ int lsph_dem_read(const char *path, const lsph_dem_request *rq, lsph_dem *out,
                    "EPSG:32633)", path);
     goto done;
   }
+  /* a CRS without its authority code (a WKT stripped by a tool on the
+     way) gets its EPSG code back when GDAL finds exactly one match, so
+     that every product names it */
+  int found = ssrs ? srs_identify(&ssrs) : 0;
+  if (found)
+    lsph_logf(lg, LSPH_LOG_INFO, "%s: its CRS has no authority code; GDAL matches it to "
+              "EPSG:%d, kept as that", path, found);
   if (!ssrs || !(out->source_wkt = srs_wkt(ssrs))) {
     rc = lsph_fail(e, LSPH_EDATA, "%s: its CRS cannot be understood (%s)", path,
                    gdal_message());
@@ -590,6 +693,7 @@ int lsph_dem_read(const char *path, const lsph_dem_request *rq, lsph_dem *out,
                      rq->t_srs);
       goto done;
     }
+    srs_identify(&tsrs);
     if (OSRIsGeographic(tsrs)) {
       rc = lsph_fail(e, LSPH_EUSAGE, "t_srs: '%s' is geographic; the terrain "
                      "needs a metric (projected) CRS", rq->t_srs);

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "lsph/gis_write.h"
+#include "lsph/grid_io.h"
 #include "post_internal.h"
 
 int post_products_dir(post_products *p, const char *dir, lsph_error *e) {
@@ -106,14 +107,27 @@ static int join(char *buf, size_t len, const char *dir, const char *name,
   return LSPH_OK;
 }
 
+/* g written with crs (the run's CRS with its EPSG code, lsph_crs_with_epsg)
+ * in place of its own when it has none or the run's own. */
 static int write_raster(const char *dir, const char *name, const lsph_grid *g,
-                        const char *description, const char *units, post_products *p,
-                        lsph_error *e) {
+                        const char *run_wkt, const char *crs, const char *description,
+                        const char *units, post_products *p, lsph_error *e) {
   char path[4096];
   const char *tmp;
   int st = join(path, sizeof path, dir, name, e);
   if (!st) st = post_products_add(p, path, &tmp, e);
-  if (!st) st = lsph_gis_write_geotiff(tmp, g, description, units, e);
+  if (st) return st;
+  lsph_grid w = *g;
+  char *own = NULL;
+  if (!g->crs_wkt || !g->crs_wkt[0] || !strcmp(g->crs_wkt, run_wkt)) {
+    w.crs_wkt = (char *)crs;
+  } else if (!(own = lsph_crs_with_epsg(g->crs_wkt, NULL))) {
+    return lsph_fail(e, LSPH_ENOMEM, "out of memory");
+  } else {
+    w.crs_wkt = own;
+  }
+  st = lsph_gis_write_geotiff(tmp, &w, description, units, e);
+  free(own);
   return st;
 }
 
@@ -140,13 +154,19 @@ int post_write_rasters(const post_run *run, const post_deposit *d, const char *d
   int st = post_products_dir(p, dir, e);
   if (st) return st;
   if (run->meta.dim == 2) return write_profile_table(run, d, dir, p, e);
+  const char *run_wkt = run->meta.crs_wkt ? run->meta.crs_wkt : "";
+  char *crs = lsph_crs_with_epsg(run_wkt, NULL);
   lsph_grid t = d->thickness;
   size_t n = (size_t)t.nx * (size_t)t.ny;
   double *z = malloc(n * sizeof *z);
-  if (!z) return lsph_fail(e, LSPH_ENOMEM, "out of memory");
+  if (!z || !crs) {
+    free(z);
+    free(crs);
+    return lsph_fail(e, LSPH_ENOMEM, "out of memory");
+  }
   for (size_t k = 0; k < n; k++) z[k] = t.z[k] > 0.0 ? t.z[k] : NAN;
   t.z = z;
-  st = write_raster(dir, "deposit_thickness.tif", &t,
+  st = write_raster(dir, "deposit_thickness.tif", &t, run_wkt, crs,
                     "deposit thickness (particle volumes on dp x dp footprints)", "m", p,
                     e);
   free(z);
@@ -162,14 +182,11 @@ int post_write_rasters(const post_run *run, const post_deposit *d, const char *d
     if (!lsph_file_has(run->file, src)) continue;
     lsph_grid g;
     if ((st = lsph_file_read_grid(run->file, src, &g, e))) break;
-    if (!g.crs_wkt[0] && run->meta.crs_wkt && run->meta.crs_wkt[0]) {
-      free(g.crs_wkt);
-      g.crs_wkt = strdup(run->meta.crs_wkt);
-    }
     snprintf(name, sizeof name, "%s.tif", maxima[i][0]);
-    st = write_raster(dir, name, &g, maxima[i][1], maxima[i][2], p, e);
+    st = write_raster(dir, name, &g, run_wkt, crs, maxima[i][1], maxima[i][2], p, e);
     lsph_grid_free(&g);
   }
+  free(crs);
   return st;
 }
 
@@ -188,10 +205,14 @@ int post_write_outline(const post_run *run, const post_deposit *d,
       {"min_thickness_m", d->threshold},
       {"alpha_radius_m", r->alpha_radius_m},
   };
-  const char *crs = run->meta.crs_wkt ? run->meta.crs_wkt : "";
+  char *crs = lsph_crs_with_epsg(run->meta.crs_wkt ? run->meta.crs_wkt : "", NULL);
+  if (!crs) return lsph_fail(e, LSPH_ENOMEM, "out of memory");
   if (run->meta.dim == 3)
-    return lsph_gis_write_polygons(tmp, driver, "deposit_outline", &o->polygons, crs,
-                                   run->meta.origin[0], run->meta.origin[1], fields, 3, e);
-  return lsph_gis_write_lines(tmp, driver, "deposit_outline", o->nparts, o->start, o->x,
+    st = lsph_gis_write_polygons(tmp, driver, "deposit_outline", &o->polygons, crs,
+                                 run->meta.origin[0], run->meta.origin[1], fields, 3, e);
+  else
+    st = lsph_gis_write_lines(tmp, driver, "deposit_outline", o->nparts, o->start, o->x,
                               o->y, crs, fields, 2, e);
+  free(crs);
+  return st;
 }

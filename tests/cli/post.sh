@@ -61,7 +61,10 @@ expect_rc 0 "products" "$POST" "$T/run.h5" -q --rasters "$T/r" --outline "$T/o.g
 [ -s "$T/r/deposit_thickness.tif" ] && [ -s "$T/o.geojson" ] || bad "products written"
 if command -v gdalinfo >/dev/null; then
   gdalinfo "$T/r/deposit_thickness.tif" | grep -q 'NoData Value=-9999' || bad "nodata set"
-  ogrinfo -so -al "$T/o.geojson" | grep -q 'UTM zone 32N' || bad "outline CRS"
+  # RFC 7946: WGS 84 lon/lat, no "crs" member (tests/cli/gis.sh checks the
+  # coordinates against the GeoPackage's)
+  ogrinfo -so -al "$T/o.geojson" | grep -q 'ID\["EPSG",4326\]' || bad "outline CRS (WGS 84)"
+  grep -q '"crs"' "$T/o.geojson" && bad "outline has the obsolete crs member"
 fi
 ls -a "$T/r" | grep -q '\.tmp' && bad "temporaries left in $T/r"
 

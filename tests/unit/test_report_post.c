@@ -157,27 +157,76 @@ static void check_raster(const char *path, double value_at_deposit, int deposit_
   GDALClose(ds);
 }
 
+/* A geometry of a GeoJSON outline (WGS 84 lon/lat) taken back to the run's
+ * CRS, in place. */
+static void to_run_crs(OGRGeometryH g) {
+  OGRSpatialReferenceH ll = OSRNewSpatialReference(NULL), utm = OSRNewSpatialReference(NULL);
+  OSRImportFromEPSG(ll, 4326);
+  OSRImportFromEPSG(utm, SYN_EPSG);
+  OSRSetAxisMappingStrategy(ll, OAMS_TRADITIONAL_GIS_ORDER);
+  OSRSetAxisMappingStrategy(utm, OAMS_TRADITIONAL_GIS_ORDER);
+  OGRCoordinateTransformationH ct = OCTNewCoordinateTransformation(ll, utm);
+  CHECK(ct && OGR_G_Transform(g, ct) == OGRERR_NONE, "lon/lat back to the run's CRS");
+  if (ct) OCTDestroyCoordinateTransformation(ct);
+  OSRDestroySpatialReference(ll);
+  OSRDestroySpatialReference(utm);
+}
+
+/* RFC 7946 GeoJSON keeps 7 decimals of a degree: a vertex moves by at most
+ * 0.5e-7 deg in each of lon and lat, 0.56 cm on the meridian (111.3 km a
+ * degree) and less along the parallel, so under 0.8 cm in the plane and,
+ * through the UTM scale (~1.0004 here), within 0.01 m of the GeoPackage's
+ * exact vertex. The area then moves by at most perimeter x 0.008 m: the
+ * synthetic outline's 32 m of perimeter give 0.26 m^2, tolerance 0.3 m^2. */
+#define RFC7946_VERTEX_TOL_M 0.01
+#define RFC7946_AREA_TOL_M2 0.3
+
 static void check_outline(const char *path, double area) {
+  int geojson = strstr(path, ".geojson") != NULL;
   GDALDatasetH ds = GDALOpenEx(path, GDAL_OF_VECTOR, NULL, NULL, NULL);
   CHECK(ds != NULL, "%s opens", path);
   if (!ds) return;
   OGRLayerH lyr = GDALDatasetGetLayer(ds, 0);
   CHECK(OGR_L_GetFeatureCount(lyr, 1) == 1, "one outline feature");
   OGRSpatialReferenceH srs = OGR_L_GetSpatialRef(lyr);
-  char *wkt = NULL;
-  if (srs) OSRExportToWkt(srs, &wkt);
-  CHECK(wkt && is_utm(wkt), "%s has the run's CRS", path);
-  CPLFree(wkt);
+  const char *code = srs ? OSRGetAuthorityCode(srs, NULL) : NULL;
+  if (geojson) {
+    CHECK(code && !strcmp(code, "4326"), "%s is WGS 84 (RFC 7946): EPSG %s", path,
+          code ? code : "none");
+    FILE *f = fopen(path, "r");
+    char text[8192] = "";
+    size_t got = f ? fread(text, 1, sizeof text - 1, f) : 0;
+    text[got] = 0;
+    if (f) fclose(f);
+    CHECK(got > 0 && !strstr(text, "\"crs\""), "%s has no \"crs\" member", path);
+  } else {
+    char *wkt = NULL;
+    if (srs) OSRExportToWkt(srs, &wkt);
+    CHECK(wkt && is_utm(wkt), "%s has the run's CRS", path);
+    CPLFree(wkt);
+    CHECK(code && atoi(code) == SYN_EPSG, "%s names EPSG:%d: %s", path, SYN_EPSG,
+          code ? code : "none");
+  }
+  double vtol = geojson ? RFC7946_VERTEX_TOL_M : 1e-6, atol = geojson ? RFC7946_AREA_TOL_M2 : 1e-6;
   OGRFeatureH ft = OGR_L_GetNextFeature(lyr);
   if (ft) {
-    OGRGeometryH g = OGR_F_GetGeometryRef(ft);
-    CHECK_CLOSE(OGR_G_Area(g), area, 1e-6, "outline polygon area");
+    OGRGeometryH g = OGR_G_Clone(OGR_F_GetGeometryRef(ft));
+    if (geojson) {
+      OGREnvelope ll;
+      OGR_G_GetEnvelope(g, &ll);
+      /* UTM 32N (9 deg E) at (500050, 4000027): 9.0006 E, 36.145 N */
+      CHECK(ll.MinX > 9.0 && ll.MaxX < 9.002 && ll.MinY > 36.14 && ll.MaxY < 36.15,
+            "lon/lat %g..%g, %g..%g", ll.MinX, ll.MaxX, ll.MinY, ll.MaxY);
+      to_run_crs(g);
+    }
+    CHECK_CLOSE(OGR_G_Area(g), area, atol, "outline polygon area");
     CHECK_CLOSE(OGR_F_GetFieldAsDouble(ft, OGR_F_GetFieldIndex(ft, "area_m2")), area, 1e-6,
                 "area_m2 field");
     OGREnvelope env;
     OGR_G_GetEnvelope(g, &env);
-    CHECK_CLOSE(env.MinX, SYN_ORIGIN_X + 50.5, 1e-6, "outline in CRS coordinates (x)");
-    CHECK_CLOSE(env.MaxY, SYN_ORIGIN_Y + 27.5, 1e-6, "outline in CRS coordinates (y)");
+    CHECK_CLOSE(env.MinX, SYN_ORIGIN_X + 50.5, vtol, "outline in CRS coordinates (x)");
+    CHECK_CLOSE(env.MaxY, SYN_ORIGIN_Y + 27.5, vtol, "outline in CRS coordinates (y)");
+    OGR_G_DestroyGeometry(g);
     OGR_F_Destroy(ft);
   }
   GDALClose(ds);
@@ -337,8 +386,12 @@ static void test_2d(void) {
   CHECK(ds != NULL, "2D outline opens");
   if (ds) {
     OGRFeatureH ft = OGR_L_GetNextFeature(GDALDatasetGetLayer(ds, 0));
-    CHECK(ft && fabs(OGR_G_Length(OGR_F_GetGeometryRef(ft)) - 10.0) < 1e-9,
-          "2D outline length");
+    OGRGeometryH g = ft ? OGR_G_Clone(OGR_F_GetGeometryRef(ft)) : NULL;
+    if (g) to_run_crs(g); /* RFC 7946: lon/lat; two vertices within 0.01 m each */
+    CHECK(g && fabs(OGR_G_Length(g) - 10.0) < 2 * RFC7946_VERTEX_TOL_M, "2D outline length");
+    CHECK(ft && fabs(OGR_F_GetFieldAsDouble(ft, OGR_F_GetFieldIndex(ft, "length_m")) - 10.0) <
+                    1e-9, "2D outline length_m field");
+    if (g) OGR_G_DestroyGeometry(g);
     if (ft) OGR_F_Destroy(ft);
     GDALClose(ds);
   }

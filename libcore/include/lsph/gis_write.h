@@ -33,7 +33,10 @@ typedef struct lsph_gis_field {
 /* Write polygons, one feature each, to path with the driver `driver` (see
  * lsph_gis_vector_driver), in crs_wkt ("" none), shifting every vertex by
  * (dx, dy) (the local origin). Each feature gets `area_m2` (the polygon's
- * value) and the nfields fields given. */
+ * value) and the nfields fields given. GeoPackage keeps crs_wkt and the
+ * coordinates as they are; GeoJSON is RFC 7946 (OGR's RFC7946=YES): the
+ * vertices reprojected from crs_wkt to WGS 84 lon/lat with 7 decimals, no
+ * "crs" member, and refused (LSPH_EDATA) when crs_wkt is "". */
 int lsph_gis_write_polygons(const char *path, const char *driver,
                             const char *layer, const lsph_polygons *s,
                             const char *crs_wkt, double dx, double dy,
@@ -41,7 +44,8 @@ int lsph_gis_write_polygons(const char *path, const char *driver,
                             lsph_error *e);
 
 /* Write polylines, one feature each (npart parts; part i holds the vertices
- * start[i] .. start[i+1]-1 of x, y), each with its `length_m`. */
+ * start[i] .. start[i+1]-1 of x, y), each with its `length_m` (in crs_wkt's
+ * units); formats and CRS as for lsph_gis_write_polygons. */
 int lsph_gis_write_lines(const char *path, const char *driver, const char *layer,
                          size_t nparts, const size_t *start, const double *x,
                          const double *y, const char *crs_wkt,

@@ -73,6 +73,14 @@ int lsph_grid_read_onto(const char *path, const lsph_grid *target,
  * with e set ("what: not a CRS: ...") when OGR cannot make sense of it. */
 char *lsph_crs_wkt_from_user(const char *text, const char *what, lsph_error *e);
 
+/* The CRS wkt with its EPSG authority: a copy of wkt when it has an
+ * authority code already or GDAL's matching (OSRFindMatches) finds no
+ * single EPSG CRS equivalent to it (confidence 90 or more: same CRS, names
+ * may differ); else that EPSG CRS's WKT. *epsg (may be NULL) gets the EPSG
+ * code of the result, 0 for none. malloc'd; NULL only when wkt is NULL or
+ * memory runs out. Text OGR cannot read is copied as it is. */
+char *lsph_crs_with_epsg(const char *wkt, int *epsg);
+
 /* Transform n points in place from one CRS to another (WKT or any user
  * input form; x = easting/longitude, y = northing/latitude). Identical CRSs
  * (or either empty) leave the points as they are. */
