@@ -65,6 +65,7 @@ cli_tests = {
   'run_rest': 'cli/run_rest.sh',
   'run_yield': 'cli/run_yield.sh',
   'xdmf': 'cli/xdmf.sh',
+  'gis': 'cli/gis.sh',
   'field_incline': 'cli/field_incline.sh',
   'terrain_holds': 'cli/terrain_holds.sh',
   'cli_case': 'cli/case.sh',

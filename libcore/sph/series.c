@@ -119,9 +119,7 @@ int sph_maxima_init(sph_maxima *m, lsph_file *f, const double origin[3], lsph_er
   m->speed = malloc(n * sizeof(double));
   m->pressure = malloc(n * sizeof(double));
   m->arrival = malloc(n * sizeof(double));
-  m->top = malloc(n * sizeof(double));
-  m->stamp = calloc(n, sizeof(long));
-  if (!m->depth || !m->speed || !m->pressure || !m->arrival || !m->top || !m->stamp) {
+  if (!m->depth || !m->speed || !m->pressure || !m->arrival) {
     sph_maxima_free(m);
     return lsph_fail(e, LSPH_ENOMEM, "maxima: out of memory for %zu cells", n);
   }
@@ -139,32 +137,50 @@ static long cell_of(const sph_maxima *m, double X, double Y) {
   return row * m->elev.nx + col;
 }
 
-/* Depth of a cell: the top of its highest particle (z + dp/2) above the
- * terrain elevation of the cell. */
+/* The terrain's elevation (CRS metres) under CRS point (X, Y) and the
+ * vertical component of its upward unit normal there, from the bilinear
+ * surface between cell centres (the one dem2bnd places the boundary on and
+ * seed stands its columns on), its slope by central differences over one
+ * cell (one-sided at the grid's edge, as lsph_heightfield_nz). */
+static double terrain_at(const lsph_grid *g, double X, double Y, double *nz) {
+  double z0 = lsph_grid_sample(g, X, Y);
+  *nz = NAN;
+  if (isnan(z0)) return NAN;
+  double h[2] = {g->gt[1], -g->gt[5]}, s[2];
+  for (int d = 0; d < 2; d++) {
+    double zp = d ? lsph_grid_sample(g, X, Y + h[1]) : lsph_grid_sample(g, X + h[0], Y);
+    double zm = d ? lsph_grid_sample(g, X, Y - h[1]) : lsph_grid_sample(g, X - h[0], Y);
+    if (!isnan(zp) && !isnan(zm)) s[d] = (zp - zm) / (2 * h[d]);
+    else if (!isnan(zp)) s[d] = (zp - z0) / h[d];
+    else if (!isnan(zm)) s[d] = (z0 - zm) / h[d];
+    else s[d] = 0;
+  }
+  *nz = 1.0 / sqrt(1.0 + s[0] * s[0] + s[1] * s[1]);
+  return z0;
+}
+
+/* Per cell: depth, the largest over the particles in it of the flow depth
+ * normal to the terrain at the particle: (its top z + dp/2 above the
+ * terrain under it) x n_z, n_z the vertical component of the terrain's
+ * unit normal there (the top particle of a column of vertical thickness h
+ * on a slope theta gives h cos theta, the layer's normal thickness, however
+ * large and steep the cell); pressure, the largest compressive particle
+ * pressure max(p, 0) (tension counts as 0: docs/post.md). */
 void sph_maxima_update(sph_maxima *m, const lsph_fluid *fl, double dp, double time) {
   if (!m->on) return;
-  m->update++;
   for (size_t i = 0; i < fl->n; i++) {
-    long c = cell_of(m, fl->x[i] + m->origin[0], fl->y[i] + m->origin[1]);
+    double X = fl->x[i] + m->origin[0], Y = fl->y[i] + m->origin[1];
+    long c = cell_of(m, X, Y);
     if (c < 0) continue;
-    double top = fl->z[i] + m->origin[2] + 0.5 * dp;
-    if (m->stamp[c] != m->update) {
-      m->stamp[c] = m->update;
-      m->top[c] = top;
-    } else if (top > m->top[c])
-      m->top[c] = top;
-    double v = sqrt(fl->vx[i] * fl->vx[i] + fl->vy[i] * fl->vy[i] + fl->vz[i] * fl->vz[i]);
-    if (!(m->speed[c] >= v)) m->speed[c] = v;
-    if (!(m->pressure[c] >= fl->p[i])) m->pressure[c] = fl->p[i];
-    if (isnan(m->arrival[c])) m->arrival[c] = time;
-  }
-  for (size_t i = 0; i < fl->n; i++) {
-    long c = cell_of(m, fl->x[i] + m->origin[0], fl->y[i] + m->origin[1]);
-    if (c < 0 || m->stamp[c] != m->update) continue;
-    double z = m->elev.z[c];
-    double d = isnan(z) ? NAN : m->top[c] - z;
+    double nz, zt = terrain_at(&m->elev, X, Y, &nz);
+    double d = (fl->z[i] + m->origin[2] + 0.5 * dp - zt) * nz;
     if (d < 0) d = 0;
     if (!isnan(d) && !(m->depth[c] >= d)) m->depth[c] = d;
+    double v = sqrt(fl->vx[i] * fl->vx[i] + fl->vy[i] * fl->vy[i] + fl->vz[i] * fl->vz[i]);
+    if (!(m->speed[c] >= v)) m->speed[c] = v;
+    double p = fl->p[i] > 0 ? fl->p[i] : 0.0;
+    if (!(m->pressure[c] >= p)) m->pressure[c] = p;
+    if (isnan(m->arrival[c])) m->arrival[c] = time;
   }
 }
 
@@ -181,9 +197,9 @@ int sph_maxima_write(const sph_maxima *m, lsph_file *f, lsph_error *e) {
   lsph_file_remove(f, "/run/maxima", e);
   if ((rc = lsph_file_make_group(f, "/run/maxima", e))) return rc;
   if ((rc = write_one(m, f, "/run/maxima/max_depth", m->depth, "m",
-                      "largest flow depth (top of the highest particle above the terrain)", e)) ||
+                      "largest flow depth normal to the terrain (a particle's top above the terrain under it, times the normal's vertical component)", e)) ||
       (rc = write_one(m, f, "/run/maxima/max_speed", m->speed, "m/s", "largest particle speed", e)) ||
-      (rc = write_one(m, f, "/run/maxima/max_pressure", m->pressure, "Pa", "largest particle pressure", e)) ||
+      (rc = write_one(m, f, "/run/maxima/max_pressure", m->pressure, "Pa", "largest compressive particle pressure, max(p, 0)", e)) ||
       (rc = write_one(m, f, "/run/maxima/arrival_time", m->arrival, "s",
                       "first time a particle was over the cell", e)))
     return rc;
@@ -213,7 +229,5 @@ void sph_maxima_free(sph_maxima *m) {
   free(m->speed);
   free(m->pressure);
   free(m->arrival);
-  free(m->top);
-  free(m->stamp);
   memset(m, 0, sizeof *m);
 }

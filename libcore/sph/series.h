@@ -29,8 +29,6 @@ typedef struct sph_maxima {
   lsph_grid elev;          /* /terrain/elevation */
   double origin[3];
   double *depth, *speed, *pressure, *arrival; /* NaN where never reached */
-  double *top;             /* scratch: highest particle top per cell this update */
-  long *stamp, update;
 } sph_maxima;
 
 int sph_maxima_init(sph_maxima *m, lsph_file *f, const double origin[3], lsph_error *e);

@@ -6,7 +6,8 @@
  * arrival_time) have the shape and geotransform of /terrain/elevation; they
  * are NaN where the flow never went (upslope of the source and along the
  * side edges) and positive where it did; under the source the max depth is
- * the seeded thickness (the state at t = 0, arrival time 0); downslope the
+ * the seeded thickness normal to the plane (the state at t = 0, arrival time
+ * 0); no max_pressure is negative (tension counts as 0); downslope the
  * arrival time grows with the distance. */
 #include <math.h>
 #include <stdlib.h>
@@ -129,8 +130,10 @@ int main(void) {
   CHECK(elev.nx == NX && elev.ny == NY, "terrain grid %dx%d", elev.nx, elev.ny);
   if (g[0].nx != elev.nx || g[0].ny != elev.ny) return test_summary("solver_maxima");
 
+  const double thick_normal = thick * cos(slope * M_PI / 180);
   size_t n_src = 0, src_bad = 0, reached = 0, not_positive = 0, n_far = 0, far_bad = 0;
-  size_t nan_mixed = 0;
+  size_t nan_mixed = 0, p_negative = 0;
+  double pmin = INFINITY;
   double dmin = INFINITY, dmax = -INFINITY, xfront = -INFINITY;
   for (int r = 0; r < elev.ny; r++)
     for (int col = 0; col < elev.nx; col++) {
@@ -139,6 +142,8 @@ int main(void) {
       double d = g[0].z[i], v = g[1].z[i], p = g[2].z[i], t = g[3].z[i];
       int nans = isnan(d) + isnan(v) + isnan(p) + isnan(t);
       if (nans != 0 && nans != 4) nan_mixed++;
+      if (p < 0) p_negative++;
+      if (p < pmin) pmin = p;
       if (!isnan(t)) {
         reached++;
         if (!(d > 0 && v > 0 && t >= 0)) not_positive++;
@@ -149,7 +154,9 @@ int main(void) {
         n_src++;
         if (d < dmin) dmin = d;
         if (d > dmax) dmax = d;
-        if (!(fabs(d - thick) <= 0.1 * thick) || t != 0 || !(p > 0)) src_bad++;
+        /* the depth is normal to the terrain: the seeded vertical columns
+           (three particles, 0.3 m exactly) are thick * cos(slope) */
+        if (!(fabs(d - thick_normal) <= 0.1 * thick_normal) || t != 0 || !(p > 0)) src_bad++;
       }
       /* where the flow cannot have gone: well upslope, and the side strips */
       if (x < sx0 - 0.4 || y < Y0 + 0.3 || y > Y0 + NY * CELL - 0.3) {
@@ -159,6 +166,12 @@ int main(void) {
     }
   printf("%zu cells reached; source cells: max depth %.3f-%.3f m (seeded %.2f m); front cell "
          "at x = %.2f m from the DEM edge\n", reached, dmin, dmax, thick, xfront - X0);
+  printf("source cells' normal thickness %.4f m (seeded %.2f m vertical)\n", thick_normal, thick);
+  /* max_pressure is the largest compressive pressure, max(p, 0)
+     (docs/post.md): without the clip this run has 6 cells whose particles
+     were only ever in tension (down to -661 Pa) */
+  printf("max_pressure: %zu cells negative, lowest %g Pa\n", p_negative, pmin);
+  CHECK(p_negative == 0, "%zu cells of max_pressure negative (lowest %g Pa)", p_negative, pmin);
   CHECK(nan_mixed == 0, "%zu cells NaN in some grids only", nan_mixed);
   CHECK(not_positive == 0, "%zu reached cells with a depth, speed or arrival not positive",
         not_positive);
