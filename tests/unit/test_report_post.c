@@ -174,9 +174,10 @@ static void to_run_crs(OGRGeometryH g) {
 
 /* RFC 7946 GeoJSON keeps 7 decimals of a degree: a vertex moves by at most
  * 0.5e-7 deg in each of lon and lat, 0.56 cm on the meridian (111.3 km a
- * degree) and less along the parallel, so under 0.8 cm in the plane and,
- * through the UTM scale (~1.0004 here), within 0.01 m of the GeoPackage's
- * exact vertex. The area then moves by at most perimeter x 0.008 m: the
+ * degree) and 0.45 cm along the parallel at 36 N, so under 0.8 cm in the
+ * plane (UTM's scale, 0.9996 by the central meridian where the synthetic run
+ * lies, changes that by 0.04%): within 0.01 m of the GeoPackage's exact
+ * vertex. The area then moves by at most perimeter x 0.008 m: the
  * synthetic outline's 32 m of perimeter give 0.26 m^2, tolerance 0.3 m^2. */
 #define RFC7946_VERTEX_TOL_M 0.01
 #define RFC7946_AREA_TOL_M2 0.3
