@@ -6,8 +6,10 @@
 #  - --until-rest fires before the 5 s cap;
 #  - the deposit's height and run-out are within 15% of Lube et al. 2005
 #    (the issue's tolerance at L0/dp = 16; measure.py's references);
-#  - run 50% longer than it took to come to rest, the run-out and the height
-#    change by less than 2% (the issue's bound);
+#  - run 5 s longer than it took to come to rest (more than 50% longer, as
+#    rest comes before the 5 s cap), the run-out changes by less than 2%
+#    (the issue's bound for a run 50% longer) and the height by less than
+#    1% (the issue's bound for a deposit 5 s after rest);
 #  - the stress in the snapshots and the final state (docs/file-format.md):
 #    a Coulomb block (c = 5 kPa, phi = 40, on a 20-degree base) in 2D, whose
 #    plane is x-z, so the components xy and yz of the Tensor6 order (xx, xy,
@@ -37,7 +39,7 @@ status=$(h5dump -a /run/status "$T/rest.h5" 2>/dev/null | sed -n 's/.*(0): "\(.*
 t_rest=$(h5dump -a /run/end_time "$T/rest.h5" 2>/dev/null | sed -n 's/.*(0): \([0-9.eE+-]*\).*/\1/p')
 check "comes to rest before the cap (status '$status' at t = $t_rest s)" \
   "[ '$status' = rest ] && awk -v t='${t_rest:-9}' 'BEGIN { exit !(t < 5) }'"
-t_long=$(awk -v t="${t_rest:-1}" 'BEGIN { printf "%.6f", 1.5 * t }')
+t_long=$(awk -v t="${t_rest:-1}" 'BEGIN { printf "%.6f", t + 5 }')
 "$RUN" "$T/col.h5" -q -j 1 --rheology elastoplastic --time "$t_long" -o "$T/long.h5" || fail=1
 # metric value reference (measure.py's CSV: case,dim,dp,n,options,metric,value,reference,...)
 measure() {
@@ -49,8 +51,10 @@ for m in runout height; do
   read -r vl refl < <(measure "$T/long.h5" $m)
   check "$m $v within 15% of Lube et al. 2005's $ref" \
     "awk -v v='${v:-nan}' -v r='${ref:-1}' 'BEGIN { d = v / r - 1; exit !(d < 0.15 && d > -0.15) }'"
-  check "$m after 50% longer ($t_long s): $vl, within 2% of $v" \
-    "awk -v a='${v:-nan}' -v b='${vl:-0}' 'BEGIN { d = b / a - 1; exit !(d < 0.02 && d > -0.02) }'"
+  bound=0.02
+  [ $m = height ] && bound=0.01
+  check "$m 5 s after rest ($t_long s): $vl, within $bound of $v" \
+    "awk -v a='${v:-nan}' -v b='${vl:-0}' -v e=$bound 'BEGIN { d = b / a - 1; exit !(d < e && d > -e) }'"
 done
 
 "$CASE" incline --angle 30 --length 0.5 --height 0.2 --density 2000 --viscosity 0.1 \
