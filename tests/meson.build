@@ -67,6 +67,7 @@ cli_tests = {
   'xdmf': 'cli/xdmf.sh',
   'field_incline': 'cli/field_incline.sh',
   'terrain_holds': 'cli/terrain_holds.sh',
+  'sound_speed': 'cli/sound_speed.sh',
   'cli_case': 'cli/case.sh',
   'cli_case_channel': 'cli/case_channel.sh',
   'cli_case_flume': 'cli/case_flume.sh',

@@ -66,6 +66,10 @@ static void usage(void) {
       "      --tolerance PCT      largest difference between each source's seeded\n"
       "                           and described volume, percent (default 5)\n"
       "      --replace            seed again a file that already has /fluid\n"
+      "      --gravity G          m/s^2 of the hydrostatic state and of c0 (9.81):\n"
+      "                           give lsph-run's --gravity here too\n"
+      "      --c0-beta B          c0 = B sqrt(g h_max) of the seeded density (10):\n"
+      "                           give lsph-run's --c0-beta here too\n"
       "  -q, --quiet              no report on stderr (errors still show)\n"
       "  -h, --help               show this help and exit\n"
       "      --version            show versions and exit\n"
@@ -87,7 +91,8 @@ enum {
   OPT_RELEASE = 1000, OPT_THICKNESS, OPT_THICKNESS_FIELD, OPT_MATERIAL_FIELD,
   OPT_RASTER, OPT_FAILURE, OPT_PRE_FAILURE, OPT_MESH, OPT_MESH_LOCAL, OPT_RANGE,
   OPT_MATERIAL, OPT_DENSITY, OPT_VISCOSITY, OPT_COHESION, OPT_FRICTION,
-  OPT_MATERIAL_NAME, OPT_NORMAL, OPT_TOLERANCE, OPT_REPLACE, OPT_VERSION
+  OPT_MATERIAL_NAME, OPT_NORMAL, OPT_TOLERANCE, OPT_REPLACE, OPT_VERSION,
+  OPT_GRAVITY, OPT_C0_BETA
 };
 
 enum { SET_DENSITY = 1, SET_VISCOSITY = 2, SET_COHESION = 4, SET_FRICTION = 8,
@@ -109,7 +114,7 @@ typedef struct seed_cli {
   size_t n, cap;
   double default_thickness;
   int normal, replace, quiet;
-  double tolerance;
+  double tolerance, gravity, c0_beta;
 } seed_cli;
 
 static lsph_source *add_source(seed_cli *c, enum lsph_source_kind kind, const char *path) {
@@ -207,6 +212,8 @@ int main(int argc, char **argv) {
       {"normal-thickness", no_argument, NULL, OPT_NORMAL},
       {"tolerance", required_argument, NULL, OPT_TOLERANCE},
       {"replace", no_argument, NULL, OPT_REPLACE},
+      {"gravity", required_argument, NULL, OPT_GRAVITY},
+      {"c0-beta", required_argument, NULL, OPT_C0_BETA},
       {"quiet", no_argument, NULL, 'q'},
       {"help", no_argument, NULL, 'h'},
       {"version", no_argument, NULL, OPT_VERSION},
@@ -298,6 +305,8 @@ int main(int argc, char **argv) {
       case OPT_NORMAL: c.normal = 1; break;
       case OPT_TOLERANCE: c.tolerance = positive("--tolerance", optarg) / 100.0; break;
       case OPT_REPLACE: c.replace = 1; break;
+      case OPT_GRAVITY: c.gravity = positive("--gravity", optarg); break;
+      case OPT_C0_BETA: c.c0_beta = positive("--c0-beta", optarg); break;
       case ':': tool_usage_error("option '%s' needs a value", argv[optind - 1]);
       default:
         if (optopt) tool_usage_error("unknown option '-%c'", optopt);
@@ -355,7 +364,8 @@ int main(int argc, char **argv) {
   c.out = tool_output(c.out);
   tool_refuse_same_file(c.in, c.out);
 
-  lsph_seed_options o = {c.n, c.sources, nm, mats, c.normal, c.tolerance, c.replace};
+  lsph_seed_options o = {c.n,      c.sources, nm,        mats,     c.normal,
+                         c.tolerance, c.replace, c.gravity, c.c0_beta};
   lsph_log lg = tool_log(c.quiet);
   lsph_seed_report rep;
   int st = lsph_seed_file(c.in, c.out, &o, "seed", argc, argv, &lg, &rep,

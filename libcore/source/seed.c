@@ -12,6 +12,7 @@
 
 #include "lsph/hydrostatic.h"
 #include "lsph/material.h"
+#include "lsph/reach.h"
 #include "seed_internal.h"
 
 const char *lsph_source_kind_name(enum lsph_source_kind k) {
@@ -122,24 +123,33 @@ static int run_source(const seed_context *c, const lsph_source *s, seed_particle
   return lsph_fail(e, LSPH_EUSAGE, "unknown source kind %d", (int)s->kind);
 }
 
-/* Positions, hydrostatic pressure and Tait density, mass rho0 dp^dim. */
+/* Positions, at rest, mass rho0 dp^dim (the state without its pressure). */
 static int make_fluid(const seed_particles *p, const lsph_materials *table, int dim,
-                      double dp, double c0, lsph_fluid *fl) {
+                      double dp, lsph_fluid *fl) {
   if (lsph_fluid_alloc(fl, p->n)) return LSPH_ENOMEM;
   double cell = dim == 3 ? dp * dp * dp : dp * dp;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < p->n; i++) {
-    double rho0 = table->m[p->material[i]].density;
     fl->x[i] = p->x[i];
     fl->y[i] = p->y[i];
     fl->z[i] = p->z[i];
     fl->vx[i] = fl->vy[i] = fl->vz[i] = 0;
-    fl->p[i] = lsph_hydrostatic_pressure(rho0, p->depth[i]);
-    fl->rho[i] = lsph_tait_density(rho0, c0, fl->p[i]);
-    fl->m[i] = rho0 * cell;
+    fl->m[i] = table->m[p->material[i]].density * cell;
     fl->material[i] = p->material[i];
   }
   return LSPH_OK;
+}
+
+/* Hydrostatic pressure below the local free surface at gravity g, and the
+ * Tait density of it at c0: the mass at rest in the run's EOS. */
+static void set_hydrostatic(const seed_particles *p, const lsph_materials *table, double g,
+                            double c0, lsph_fluid *fl) {
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < p->n; i++) {
+    double rho0 = table->m[p->material[i]].density;
+    fl->p[i] = lsph_hydrostatic_pressure(rho0, g, p->depth[i]);
+    fl->rho[i] = lsph_tait_density(rho0, c0, fl->p[i]);
+  }
 }
 
 static int write_source(lsph_file *f, const lsph_seed_options *o, const lsph_seed_report *r,
@@ -151,7 +161,8 @@ static int write_source(lsph_file *f, const lsph_seed_options *o, const lsph_see
     if (method[0]) strncat(method, ",", sizeof method - strlen(method) - 1);
     strncat(method, nm, sizeof method - strlen(method) - 1);
   }
-  double g = LSPH_GRAVITY, gamma = LSPH_TAIT_GAMMA, beta = LSPH_SOUND_BETA;
+  double g = o->gravity > 0 ? o->gravity : LSPH_GRAVITY, gamma = LSPH_TAIT_GAMMA,
+         beta = o->c0_beta > 0 ? o->c0_beta : LSPH_SOUND_BETA;
   int st;
   if ((st = lsph_file_make_group(f, "/source", e)) ||
       (st = lsph_file_set_attr_str(f, "/source", "method", method, e)) ||
@@ -247,35 +258,35 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
 
   lsph_fluid fl;
   memset(&fl, 0, sizeof fl);
+  if (st == LSPH_OK && make_fluid(&p, &table, t.dim, dp, &fl))
+    st = lsph_fail(e, LSPH_ENOMEM, "out of memory for %zu particles", p.n);
   if (st == LSPH_OK) {
-    /* h_max as run takes it: the larger of the mass's height (vertical
-     * extent + dp) and its fall height to the lowest terrain surface
-     * particle, so that c0 = 10 sqrt(g h_max) bounds the speeds it reaches */
+    /* h_max and c0 as run takes them (lsph_sound_speed_sized): the larger
+     * of the mass's height (vertical extent + dp) and its fall height to
+     * the lowest terrain it can reach (lsph_fall_height), so that c0 =
+     * beta sqrt(g h_max) bounds the speeds it reaches and the run's EOS
+     * finds the mass at rest */
     double col = 0, fz0 = INFINITY, fz1 = -INFINITY;
     for (size_t i = 0; i < p.n; i++) {
       if (p.depth[i] + 0.5 * dp > col) col = p.depth[i] + 0.5 * dp;
       if (p.z[i] < fz0) fz0 = p.z[i];
       if (p.z[i] > fz1) fz1 = p.z[i];
     }
-    double bz0 = INFINITY;
     lsph_boundary b;
+    double fall = 0;
     if ((st = lsph_file_read_boundary(f, &b, e)) == LSPH_OK) {
-      for (size_t i = 0; i < b.n; i++)
-        if (b.layer[i] == 0 && b.z[i] < bz0) bz0 = b.z[i];
+      fall = lsph_fall_height(t.dim, &b, &fl, &table);
       lsph_boundary_free(&b);
     }
-    double height = fz1 - fz0 + dp, fall = isfinite(bz0) ? fz1 - bz0 : 0;
+    double g = o->gravity > 0 ? o->gravity : LSPH_GRAVITY;
+    double beta = o->c0_beta > 0 ? o->c0_beta : LSPH_SOUND_BETA;
     r->particles = p.n;
     r->seeded_volume = (double)p.n * cell;
     r->described_volume = described_total;
     r->thickness_max = col;
-    r->h_max = fall > height ? fall : height;
-    r->c0 = lsph_sound_speed(r->h_max);
+    r->c0 = lsph_sound_speed_sized(fz1 - fz0 + dp, fall, 0, 0, beta, g, &r->h_max);
     r->materials = table.n;
-  }
-  if (st == LSPH_OK) {
-    if (make_fluid(&p, &table, t.dim, dp, r->c0, &fl))
-      st = lsph_fail(e, LSPH_ENOMEM, "out of memory for %zu particles", p.n);
+    if (st == LSPH_OK) set_hydrostatic(&p, &table, g, r->c0, &fl);
   }
   if (st == LSPH_OK && o->replace) {
     if ((st = lsph_file_remove(f, "/fluid", e)) == LSPH_OK &&

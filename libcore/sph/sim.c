@@ -6,6 +6,7 @@
 
 #include "eos.h"
 #include "lsph/hydrostatic.h"
+#include "lsph/reach.h"
 #include "plasticity.h"
 #include "state.h"
 
@@ -267,9 +268,8 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
       if (p[a] > bhi[a]) bhi[a] = p[a];
     }
   }
-  double thick = fz1 - fz0 + dp, fall = sph_fall_height(dim, bin, fin, mat);
-  s->h_max = c->h_max > 0 ? c->h_max : (fall > thick ? fall : thick);
-  s->c0 = c->c0 > 0 ? c->c0 : c->c0_beta * sqrt(s->gravity * s->h_max);
+  double thick = fz1 - fz0 + dp, fall = lsph_fall_height(dim, bin, fin, mat);
+  s->c0 = lsph_sound_speed_sized(thick, fall, c->h_max, c->c0, c->c0_beta, s->gravity, &s->h_max);
   if (!(s->c0 > 0))
     return lsph_sim_free(s), lsph_fail(e, LSPH_EUSAGE, "controls: speed of sound %g is not positive", s->c0);
   /* G from the given modulus or from the EOS's bulk modulus K = rho0 c0^2

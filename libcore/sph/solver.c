@@ -261,6 +261,17 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   }
   lsph_sim *s = r.s;
   r.c = s->c; /* with the derived h_factor */
+  /* the seeded density is the hydrostatic state in the EOS of lsph-seed's
+   * c0: with another c0 the run's pressure is (c0 / c0_seed)^2 of it */
+  double c0_seed = 0;
+  if (!rq->resume && lsph_file_has_attr(r.f, "/source", "c0") &&
+      lsph_file_get_attr_f64(r.f, "/source", "c0", 1, &c0_seed, &(lsph_error){0}) == LSPH_OK &&
+      c0_seed > 0 && fabs(s->c0 / c0_seed - 1) > 1e-9)
+    lsph_logf(lg, LSPH_LOG_WARN,
+              "the mass was seeded at rest for c0 = %.6g m/s (/source), this run takes "
+              "%.6g m/s: it starts with %.3g times the hydrostatic pressure (give lsph-seed "
+              "the run's --gravity and --c0-beta, or lsph-run --c0 %.6g)",
+              c0_seed, s->c0, (s->c0 / c0_seed) * (s->c0 / c0_seed), c0_seed);
   if (r.c.terrain_hold && lsph_file_has(r.f, dim == 3 ? "/terrain/elevation" : "/terrain/profile")) {
     lsph_heightfield hf;
     lsph_error he = {0};

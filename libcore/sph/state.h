@@ -108,10 +108,6 @@ void sph_fluid_rates(lsph_sim *s);
 void sph_wall_extrapolate(lsph_sim *s);
 void sph_wall_stress(lsph_sim *s);
 void sph_wall_obstacle_force(lsph_sim *s, double out[3]);
-/* fall_height.c: from the top of the mass to the lowest terrain within
- * its energy-line reach (or the lowest wall), m; 0 without boundary */
-double sph_fall_height(int dim, const lsph_boundary *b, const lsph_fluid *f,
-                       const lsph_materials *mat);
 /* rest.c: after a step, hold at rest the particles whose neighbourhood has
  * been still long enough and release those next to one that moves */
 void sph_rest_update(lsph_sim *s);

@@ -21,6 +21,7 @@
 #include <stddef.h>
 
 #include "lsph/grid.h"
+#include "lsph/particles.h"
 #include "lsph/status.h"
 #include "lsph/vectors.h"
 
@@ -49,6 +50,17 @@ typedef struct lsph_reach_info {
  * has no terrain under it. */
 int lsph_reach_mask(lsph_grid *g, const lsph_polygons *release, double thickness,
                     double margin, double rim, lsph_reach_info *info, lsph_error *e);
+
+/* The fall height the speed of sound is sized on (terrain/fall_height.c):
+ * from the top of the fluid f to the lowest surface particle (layer 0) of
+ * b that the mass can reach, m; 0 without boundary. Terrain particles
+ * count when they lie below the energy line of the mass's own volume
+ * (sum of m / density, Scheidegger's H/L over the default margin) drawn
+ * from the mass's convex hull; walls and obstacles, and all terrain in
+ * 2D, count wherever they are. lsph-seed and lsph-run both take it, so the
+ * seeded density and the run's EOS share one c0. */
+double lsph_fall_height(int dim, const lsph_boundary *b, const lsph_fluid *f,
+                        const lsph_materials *mat);
 
 #ifdef __cplusplus
 }

@@ -51,6 +51,10 @@ typedef struct lsph_seed_options {
   double tolerance;     /* largest relative difference between seeded and
                            described volume of each source (e.g. 0.05) */
   int replace;          /* replace an existing /fluid, /materials, /source */
+  double gravity;       /* m/s^2 of the hydrostatic state and c0; 0: 9.81 (give
+                           lsph-run's --gravity here too) */
+  double c0_beta;       /* beta of c0 = beta sqrt(g h_max); 0: 10 (lsph-run's
+                           --c0-beta) */
 } lsph_seed_options;
 
 typedef struct lsph_seed_report {
@@ -59,8 +63,8 @@ typedef struct lsph_seed_report {
   double described_volume; /* the sources' own volumes, summed */
   double thickness_max;    /* tallest seeded column, m */
   double h_max;            /* larger of the mass's height (vertical extent + dp)
-                              and its fall height to the lowest terrain surface
-                              particle, m (as run takes it) */
+                              and its fall height to the lowest terrain it can
+                              reach (lsph_fall_height), m: as run takes it */
   double c0;               /* speed of sound for the Tait EOS, m/s */
   size_t materials;
 } lsph_seed_report;

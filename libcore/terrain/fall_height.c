@@ -1,5 +1,7 @@
 /* The fall height the speed of sound is sized on (docs/solver.md, EOS):
- * from the top of the mass to the lowest terrain it can reach.
+ * from the top of the mass to the lowest terrain it can reach. lsph-seed
+ * (the hydrostatic density) and lsph-run (the EOS) both size c0 on it,
+ * through lsph_sound_speed_sized (lsph/hydrostatic.h).
  *
  * The reach is the energy-line cone of the terrain stage's --reach
  * (lsph/reach.h), drawn from the mass itself: a surface particle of the
@@ -16,8 +18,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "lsph/particles.h"
 #include "lsph/reach.h"
-#include "state.h"
 
 typedef struct plan_point {
   double x, y;
@@ -66,7 +68,7 @@ static double hull_distance(const plan_point *h, size_t m, plan_point q) {
   return inside ? 0.0 : sqrt(best);
 }
 
-double sph_fall_height(int dim, const lsph_boundary *b, const lsph_fluid *f,
+double lsph_fall_height(int dim, const lsph_boundary *b, const lsph_fluid *f,
                        const lsph_materials *mat) {
   size_t nf = f->n;
   double ztop = -INFINITY, volume = 0.0;
