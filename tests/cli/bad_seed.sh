@@ -143,6 +143,8 @@ rel "self-intersecting" 1 "bowtie.geojson: .*self-intersect" "$I/bowtie.geojson"
 rel "degenerate ring" 1 "line.geojson: " "$I/line.geojson" --thickness 5
 rel "thickness negative" 2 "--thickness: -5 must be positive" "$I/src.geojson" --thickness -5
 rel "thickness zero" 2 "--thickness: 0 must be positive" "$I/src.geojson" --thickness 0
+rel "gravity zero" 2 "--gravity: 0 must be positive" "$I/src.geojson" --thickness 5 --gravity 0
+rel "c0-beta negative" 2 "--c0-beta: -3 must be positive" "$I/src.geojson" --thickness 5 --c0-beta -3
 rel "thickness not a number" 2 "--thickness: 'deep' is not a number" "$I/src.geojson" --thickness deep
 rel "thickness nan" 2 "--thickness: 'nan' is not a number" "$I/src.geojson" --thickness nan
 rel "no thickness" 2 "no thickness" "$I/src.geojson"
