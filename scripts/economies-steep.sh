@@ -29,12 +29,14 @@
 # overridden for a quick look: STEEP_SPACING (7.5 m), STEEP_THICKNESS
 # (15 m), STEEP_CAP (150 s).
 #
-# The 5 m DEM is first smoothed: averaged onto cells of 4 dp (gdalwarp -r
-# average), then resampled onto cells of 2 dp (cubic spline). On the 5 m
-# cells (dp = 5 m) the particles of this release went through the boundary
-# within 8-14 s, and on cells of 2 dp averaged only, at 34 s in the V of the
-# gully (docs/stability.md, "Terrain": keep cells >= 2 dp on rough DEMs and
-# round sharp concave corners over a few dp).
+# The raw 5 m DEM goes into lsph-dem2bnd as it comes: the terrain hold
+# (docs/solver.md, "Terrain that holds") keeps the particles on it, and the
+# runs' CSV rows say how often it acted (terrain_held). STEEP_SMOOTH=1 first
+# smooths it as this script did before the hold existed: averaged onto
+# cells of 4 dp (gdalwarp -r average), then resampled onto cells of 2 dp
+# (cubic spline); on the raw cells the particles of this release then went
+# through the boundary within 8-14 s, and on cells of 2 dp averaged only,
+# at 34 s in the V of the gully.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/economies-steep}
@@ -72,10 +74,14 @@ rows=$out/rows.tsv
 if [ "${STEEP_REPORT_ONLY:-0}" = 1 ]; then
   [ -s "$rows" ] || { say "$out has no runs to report (run without STEEP_REPORT_ONLY first)"; exit 1; }
 else
-say "scene $scene: $dem averaged over $smooth m, on $cell m cells; dp $spacing m, $thickness m of $material, cap $cap s"
-gdalwarp -q -overwrite -tr "$smooth" "$smooth" -r average "$dem" "$out/dem-smooth.tif"
-gdalwarp -q -overwrite -tr "$cell" "$cell" -r cubicspline "$out/dem-smooth.tif" "$out/dem.tif"
-dem=$out/dem.tif
+if [ "${STEEP_SMOOTH:-0}" = 1 ]; then
+  say "scene $scene: $dem averaged over $smooth m, on $cell m cells; dp $spacing m, $thickness m of $material, cap $cap s"
+  gdalwarp -q -overwrite -tr "$smooth" "$smooth" -r average "$dem" "$out/dem-smooth.tif"
+  gdalwarp -q -overwrite -tr "$cell" "$cell" -r cubicspline "$out/dem-smooth.tif" "$out/dem.tif"
+  dem=$out/dem.tif
+else
+  say "scene $scene: the raw $dem; dp $spacing m, $thickness m of $material, cap $cap s"
+fi
 : > "$rows"
 
 # timed NAME CMD...: run CMD under /usr/bin/time into $out/NAME.time
@@ -161,7 +167,8 @@ fields = ["scene", "economy", "variant", "terrain", "dim", "spacing_m",
           "run_wall_s", "run_user_s", "run_peak_mb", "steps", "simulated_time_s",
           "run_status", "runout_m", "runout_straight_m", "fall_height_m", "front_travel_m",
           "max_front_speed_m_s", "max_speed_m_s", "duration_s",
-          "deposit_area_m2", "deposit_volume_m3", "deposit_length_m", "deposit_volume_m2"]
+          "deposit_area_m2", "deposit_volume_m3", "deposit_length_m", "deposit_volume_m2",
+          "terrain_held", "terrain_held_steps"]
 with open(rows) as f, open(path, "w", newline="") as g:
     w = csv.DictWriter(g, fieldnames=fields)
     w.writeheader()
@@ -180,7 +187,8 @@ with open(rows) as f, open(path, "w", newline="") as g:
         with open(f"{out}/{tag}.json") as j:
             p = json.load(j)
         for k in ["runout_m", "fall_height_m", "front_travel_m", "max_front_speed_m_s",
-                  "max_speed_m_s", "duration_s", "deposit_area_m2", "deposit_volume_m3", "deposit_length_m", "deposit_volume_m2"]:
+                  "max_speed_m_s", "duration_s", "deposit_area_m2", "deposit_volume_m3", "deposit_length_m", "deposit_volume_m2",
+                  "terrain_held", "terrain_held_steps"]:
             v = p.get(k)
             r[k] = "" if v is None else round(v, 3)
         # lsph-post's run-out is crown to toe in the model's plane: the
