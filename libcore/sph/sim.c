@@ -11,38 +11,6 @@
 
 #define MAX_GRID_CELLS ((size_t)1 << 27)
 
-void lsph_solver_defaults(lsph_solver_controls *c) {
-  memset(c, 0, sizeof *c);
-  c->kernel = LSPH_KERNEL_CUBIC;
-  c->h_factor = 0.0;
-  c->rheology = LSPH_RHEO_CROSS;
-  c->mu0_ratio = 1000.0;
-  c->shear_floor = 1e-9;
-  c->poisson_ratio = 0.3;
-  c->shear_modulus = 0.0;
-  c->basal_friction_deg = -1.0;
-  c->ep_damping = 1.0;
-  c->terrain_hold = 1;
-  c->cfl = 0.25;
-  c->viscous_factor = 0.125;
-  c->force_factor = 0.25;
-  c->c0_beta = 10.0;
-  c->alpha_pi = 0.1;
-  c->beta_pi = 0.01;
-  c->delta_form = LSPH_DELTA_MARRONE;
-  c->integrator = LSPH_INTEGRATOR_PEC;
-  c->delta_xi = 0.1;
-  c->delta_eps = 0.01;
-  c->gravity = LSPH_GRAVITY;
-  c->density_band = 0.3;
-  c->dt_floor = 1e-6;
-  c->pairing_limit = 0.0;
-  c->reorder_every = 20;
-  c->rest_fraction = 0.01;
-  c->rest_time = 2.0;
-  c->max_time = 600.0;
-}
-
 /* The fluid's arrays, from the table of fluid_fields.h: every field, and
  * the elasto-plastic model's only for it (NULL otherwise). */
 static void fluid_free(sph_fluid_state *f) {

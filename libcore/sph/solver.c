@@ -209,16 +209,7 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
       free_ctx(&r);
       return rc;
     }
-    /* the stopping and output controls are the caller's */
-    r.c.end_time = cin->end_time;
-    r.c.until_rest = cin->until_rest;
-    r.c.rest_fraction = cin->rest_fraction;
-    r.c.rest_time = cin->rest_time;
-    r.c.max_time = cin->max_time;
-    r.c.max_steps = cin->max_steps;
-    r.c.freeze_speed = cin->freeze_speed;
-    r.c.snapshot_every = cin->snapshot_every;
-    r.c.series_every = cin->series_every;
+    sph_controls_resume(&r.c, cin); /* the stopping and output controls are the caller's */
   }
   lsph_meta meta = {0};
   lsph_boundary b = {0};

@@ -74,7 +74,7 @@ refused $P "threads 0" 2 "--threads: must be at least 1" "$G" --time 1 -j 0 -q -
 refused $P "threads not a number" 2 "--threads: 'many' is not an integer" "$G" --time 1 -j many -q -o o.h5
 refused $P "cfl nan" 2 "--cfl: 'nan' is not a number" "$G" --time 1 --cfl nan -q -o o.h5
 refused $P "kernel unknown" 2 "--kernel: 'gauss'" "$G" --time 1 --kernel gauss -q -o o.h5
-refused $P "h-factor out of range" 2 "--h-factor: must be in" "$G" --time 1 --h-factor 10 -q -o o.h5
+refused $P "h-factor out of range" 2 "--h-factor: 10 is not in \[0.8, 3\]" "$G" --time 1 --h-factor 10 -q -o o.h5
 refused $P "rheology unknown" 2 "--rheology: 'mohr' is not cross, bingham, newtonian or elastoplastic" "$G" --time 1 --rheology mohr -q -o o.h5
 refused $P "poisson ratio 0.5" 2 "--poisson-ratio: 0.5 is not in \[0, 0.49\]" "$G" --time 1 --rheology elastoplastic --poisson-ratio 0.5 -q -o o.h5
 refused $P "shear modulus 0" 2 "--shear-modulus: 0 Pa is not in \(0, 1e12\]" "$G" --time 1 --rheology elastoplastic --shear-modulus 0 -q -o o.h5

@@ -14,6 +14,7 @@
 
 #include "lsph/log.h"
 #include "lsph/particles.h"
+#include "lsph/run_controls.h"
 #include "lsph/status.h"
 
 #ifdef __cplusplus
@@ -54,57 +55,18 @@ enum lsph_dt_limit { LSPH_DT_CFL = 0, LSPH_DT_VISCOUS = 1, LSPH_DT_FORCE = 2 };
  * rest ring on and ratchet it down a slope (docs/solver.md). */
 #define LSPH_EP_ALPHA 1.0
 
-/* Every physical and numerical control; lsph_solver_defaults gives the
- * paper's values. Zero in the "auto" fields means: derive from the scene. */
+/* Every physical and numerical control, one member per C row of the table
+ * in lsph/run_controls.h (which gives each its default, range, units and
+ * meaning); lsph_solver_defaults gives the defaults (the paper's values).
+ * Zero in the "auto" fields (h_factor, c0, h_max, shear_modulus) means:
+ * derive from the scene; basal_friction_deg < 0: the material's. */
+#define LSPH_RC_MEMBER(kind, member, ...) LSPH_RC_TYPE_##kind member;
+#define LSPH_RC_NO_MEMBER(...)
 typedef struct lsph_solver_controls {
-  int kernel;           /* enum lsph_kernel_type (cubic) */
-  double h_factor;      /* h = h_factor * dp (1.3 cubic, 1.5 wendland when 0) */
-  int rheology;         /* enum lsph_rheology (cross) */
-  double mu0_ratio;     /* mu0 / mu_B of the Cross model (1000, eq 20) */
-  double shear_floor;   /* 1/s, floor on the shear rate for Bingham (1e-9) */
-  /* the elasto-plastic model (rheology elastoplastic) */
-  double poisson_ratio; /* nu of the elastic part (0.3): G = 3 (1 - 2 nu) /
-                           (2 (1 + nu)) K with K = rho0 c0^2 the EOS's bulk
-                           modulus, unless shear_modulus is given */
-  double shear_modulus; /* Pa, G; 0: from poisson_ratio and c0 (the default) */
-  double basal_friction_deg; /* degrees, friction angle of the Coulomb friction
-                           boundary; < 0: the material's own (the default) */
-  double ep_damping;    /* a of the damping viscosity nu_d = a h c0 / 8 (1) */
-  int free_slip;        /* 1: every boundary free slip, whatever the file says */
-  int terrain_hold;     /* 1: a fluid particle below the terrain's height function
-                           is put back on it after every step (the default) */
-  double cfl, viscous_factor, force_factor; /* eq 28: 0.25, 0.125, 0.25 */
-  double c0;            /* m/s, speed of sound; 0: c0_beta sqrt(g h_max) */
-  double c0_beta;       /* 10 */
-  double h_max;         /* m; 0: max(fluid thickness, fall height) */
-  double alpha_pi, beta_pi; /* eq 10: 0.1, 0.01 */
-  int delta_form;       /* enum lsph_delta_form (marrone) */
-  int viscous_form;     /* enum lsph_viscous_form (stress) */
-  int integrator;       /* enum lsph_integrator (pec) */
-  double delta_xi, delta_eps; /* eqs 7-8: 0.1, 0.01 */
-  double gravity;       /* m/s^2 along -z (9.81) */
-  double density_band;  /* blow-up when |rho/rho0 - 1| exceeds it (0.3) */
-  double dt_floor;      /* stop when the viscous or force limit gives a step
-                           below this fraction of the sound-speed step (1e-6) */
-  double pairing_limit; /* stop when more than this share of the fluid sits
-                           closer than dp/4 to a fluid neighbour (0: never, the
-                           default; lsph_run_file warns above 10% either way) */
-  int reorder_every;    /* steps between sorting particles by cell (20) */
-  double freeze_speed;  /* m/s: a particle whose fluid neighbourhood has been
-                           slower than this for rest_time is held
-                           at rest and its sums skipped until a neighbour moves
-                           (the rest economy, docs/economies.md; 0: off, the
-                           default) */
-  /* stopping and output */
-  double end_time;      /* s, --time (0: none) */
-  int until_rest;       /* stop when at rest (see docs/solver.md) */
-  double rest_fraction; /* kinetic energy below this fraction of its peak (0.01) */
-  double rest_time;     /* s, for this long (2) */
-  double max_time;      /* s, hard cap on simulated time with until_rest (600) */
-  long max_steps;       /* stop after this many steps in all (0: no limit) */
-  double snapshot_every;/* s, 0: none but the final state */
-  double series_every;  /* s, 0: every step */
+  LSPH_RUN_CONTROLS(LSPH_RC_MEMBER, LSPH_RC_NO_MEMBER)
 } lsph_solver_controls;
+#undef LSPH_RC_MEMBER
+#undef LSPH_RC_NO_MEMBER
 
 void lsph_solver_defaults(lsph_solver_controls *c);
 
@@ -207,8 +169,7 @@ typedef struct lsph_run_summary {
 } lsph_run_summary;
 
 /* With resume, the physics controls come from the file; c supplies only the
- * stopping and output controls (end_time, until_rest, rest_*, max_time,
- * max_steps, snapshot_every, series_every). */
+ * stopping and output controls (the RUN group of lsph/run_controls.h). */
 int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *c,
                   const lsph_log *lg, lsph_run_summary *sum, lsph_error *e);
 
