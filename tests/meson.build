@@ -68,6 +68,7 @@ cli_tests = {
   'field_incline': 'cli/field_incline.sh',
   'terrain_holds': 'cli/terrain_holds.sh',
   'cli_case': 'cli/case.sh',
+  'help_options': 'cli/help_options.sh',
   'cli_case_channel': 'cli/case_channel.sh',
   'cli_case_flume': 'cli/case_flume.sh',
   'stability_quick': 'cli/stability_quick.sh',

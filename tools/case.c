@@ -93,8 +93,10 @@ int main(int argc, char **argv) {
       {"layers", required_argument, 0, O_LAY}, {"no-fluid", no_argument, 0, O_NOF}, {"help", no_argument, 0, O_HELP},
       {"version", no_argument, 0, O_VER}, {0, 0, 0, 0}};
   int ch;
+  static const char shorts[] = "o:";
+  tool_list_options(argc, argv, opts, shorts);
   opterr = 0;
-  while ((ch = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
+  while ((ch = getopt_long(argc, argv, shorts, opts, NULL)) != -1) {
     switch (ch) {
       case 'o': out = optarg; break;
       case O_DIM: dim = (int)tool_parse_long("--dim", optarg);

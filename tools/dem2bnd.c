@@ -103,8 +103,10 @@ int main(int argc, char **argv) {
   char **typed = malloc(((size_t)argc + 1) * sizeof *typed);
   if (!typed) return tool_report(LSPH_ENOMEM, NULL);
   memcpy(typed, argv, ((size_t)argc + 1) * sizeof *typed);
+  static const char shorts[] = ":s:o:qhV";
+  tool_list_options(argc, argv, longopts, shorts);
   opterr = 0;
-  while ((c = getopt_long(argc, argv, ":s:o:qhV", longopts, NULL)) != -1) {
+  while ((c = getopt_long(argc, argv, shorts, longopts, NULL)) != -1) {
     switch (c) {
       case 's':
         o.spacing = tool_parse_double("--spacing", optarg);

@@ -94,8 +94,10 @@ static void parse(int argc, char **argv, post_args *a) {
       {NULL, 0, NULL, 0}};
   lsph_post_options_init(&a->opt);
   int c;
+  static const char shorts[] = ":qhV";
+  tool_list_options(argc, argv, longopts, shorts);
   opterr = 0;
-  while ((c = getopt_long(argc, argv, ":qhV", longopts, NULL)) != -1) {
+  while ((c = getopt_long(argc, argv, shorts, longopts, NULL)) != -1) {
     switch (c) {
       case OPT_JSON: a->json = 1; break;
       case OPT_AT:

@@ -219,8 +219,10 @@ int main(int argc, char **argv) {
   lsph_error e;
   lsph_error_clear(&e);
   int opt;
+  static const char shorts[] = ":o:qh";
+  tool_list_options(argc, argv, longopts, shorts);
   opterr = 0;
-  while ((opt = getopt_long(argc, argv, ":o:qh", longopts, NULL)) != -1) {
+  while ((opt = getopt_long(argc, argv, shorts, longopts, NULL)) != -1) {
     lsph_source *s;
     switch (opt) {
       case 'o': c.out = optarg; break;
