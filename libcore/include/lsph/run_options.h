@@ -46,6 +46,16 @@ char *lsph_run_options_help(void);
  * short option), --list-options itself included; the caller frees it. */
 char *lsph_run_options_list(void);
 
+/* What lsph-run prints after a dry run (sum from lsph_run_file with
+ * rq.dry_run): counts, memory and the estimated steps and wall time, and
+ * with target > 0 (--target-error) the run-out error the validation ladder
+ * measured at the file's resolution and the coarsest spacing that meets
+ * target (lsph/accuracy.h). *status: 0, or with a target 3 when the file
+ * does not meet it, 4 when it is below what the ladder reached. NULL when
+ * out of memory; the caller frees the text. */
+char *lsph_run_dry_run_report(const lsph_run_summary *sum, const lsph_solver_controls *c,
+                              double target, int *status);
+
 /* One row of the table, for callers that walk it (tests, documentation). */
 typedef struct lsph_run_control {
   const char *option;    /* long option without "--", NULL: the file's only */
