@@ -35,6 +35,7 @@ unit_tests = {
   'report_post': ['unit/test_report_post.c', 'unit/test_report_synthetic.c'],
   'pipefile': 'unit/test_pipefile.c',
   'accuracy': 'unit/test_accuracy.c',
+  'run_options': 'unit/test_run_options.c',
 }
 foreach name, src : unit_tests
   test(name, executable('test_' + name, src, dependencies: test_util_dep),
@@ -70,6 +71,7 @@ cli_tests = {
   'terrain_holds': 'cli/terrain_holds.sh',
   'sound_speed': 'cli/sound_speed.sh',
   'cli_case': 'cli/case.sh',
+  'help_options': 'cli/help_options.sh',
   'cli_case_channel': 'cli/case_channel.sh',
   'cli_case_flume': 'cli/case_flume.sh',
   'stability_quick': 'cli/stability_quick.sh',
