@@ -2,7 +2,8 @@
 # (io, terrain, source, sph, report) appends its files to lsph_sources; the
 # wings depend only on the ones listed before them.
 lsph_inc = include_directories('include')
-lsph_sources = files('status.c', 'checked.c', 'log.c', 'particles.c', 'grid.c', 'version.c')
+lsph_sources = files('status.c', 'checked.c', 'log.c', 'particles.c', 'grid.c', 'version.c',
+  'keyvalue.c')
 lsph_cpp_sources = []
 
 subdir('io')
@@ -10,6 +11,7 @@ subdir('terrain')
 subdir('source')
 subdir('sph')
 subdir('report')
+subdir('ensemble')
 
 lsph_deps = [m_dep, gdal_dep, hdf5_dep, openmp_dep, embree_dep, cgal_dep,
              gmp_dep, mpfr_dep]

@@ -35,6 +35,7 @@ unit_tests = {
   'report_post': ['unit/test_report_post.c', 'unit/test_report_synthetic.c'],
   'pipefile': 'unit/test_pipefile.c',
   'accuracy': 'unit/test_accuracy.c',
+  'ensemble_lhs': 'unit/test_ensemble_lhs.c',
 }
 foreach name, src : unit_tests
   test(name, executable('test_' + name, src, dependencies: test_util_dep),

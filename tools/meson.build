@@ -12,6 +12,7 @@ lsph_tools = {
   'post': files('post.c'),
   'run': files('run.c'),
   'case': files('case.c'),
+  'ensemble': files('ensemble.c'),
 }
 
 lsph_tool_exes = {}

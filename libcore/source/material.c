@@ -1,31 +1,14 @@
 /* Material presets (key = value text) and their validation. */
 #include "lsph/material.h"
 
+#include "lsph/keyvalue.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static char *trim(char *s) {
-  while (isspace((unsigned char)*s)) s++;
-  char *t = s + strlen(s);
-  while (t > s && isspace((unsigned char)t[-1])) *--t = '\0';
-  return s;
-}
-
-/* Strip a trailing comment that is not inside quotes. */
-static void strip_comment(char *s) {
-  int quoted = 0;
-  for (char *c = s; *c; c++) {
-    if (*c == '"') quoted = !quoted;
-    if (*c == '#' && !quoted) {
-      *c = '\0';
-      return;
-    }
-  }
-}
 
 static void default_name(const char *path, char *name, size_t len) {
   const char *base = strrchr(path, '/');
@@ -43,59 +26,32 @@ int lsph_material_read(const char *path, lsph_material *m, lsph_error *e) {
   static const char *keys[NKEYS] = {"density", "viscosity", "cohesion", "friction_angle"};
   double *dst[NKEYS] = {&m->density, &m->viscosity, &m->cohesion, &m->friction_angle_deg};
   int seen[NKEYS] = {0}, named = 0;
-  char line[512];
-  long ln = 0;
-  int rc = LSPH_OK;
-  while (rc == LSPH_OK && fgets(line, sizeof line, fp)) {
-    ln++;
-    strip_comment(line);
-    char *s = trim(line);
-    if (!*s) continue;
-    if (*s == '[') continue; /* a TOML table header: the keys below still apply */
-    char *eq = strchr(s, '=');
-    if (!eq) {
-      rc = lsph_fail(e, LSPH_EDATA, "%s: line %ld: expected 'key = value'", path, ln);
-      break;
-    }
-    *eq = '\0';
-    char *key = trim(s), *val = trim(eq + 1);
-    if (!strcmp(key, "name")) {
-      size_t n = strlen(val);
-      if (n >= 2 && val[0] == '"' && val[n - 1] == '"') {
-        val[n - 1] = '\0';
-        val++;
-      }
-      if (strlen(val) >= sizeof m->name) {
-        rc = lsph_fail(e, LSPH_EDATA, "%s: line %ld: name longer than %zu characters",
-                       path, ln, sizeof m->name - 1);
+  lsph_kv_line ln = {0};
+  int rc;
+  while (!(rc = lsph_kv_next(fp, path, &ln, e)) && !ln.eof) {
+    if (ln.header) continue; /* a TOML table header: the keys below still apply */
+    if (!strcmp(ln.key, "name")) {
+      char name[sizeof m->name + 1];
+      rc = lsph_kv_string(&ln, path, 1, name, sizeof name, e);
+      if (rc || strlen(name) >= sizeof m->name) {
+        if (!rc)
+          rc = lsph_fail(e, LSPH_EDATA, "%s: line %ld: name longer than %zu characters",
+                         path, ln.line, sizeof m->name - 1);
         break;
       }
-      snprintf(m->name, sizeof m->name, "%s", val);
+      snprintf(m->name, sizeof m->name, "%s", name);
       named = 1;
       continue;
     }
-    /* what is echoed in a message stays printable */
-    for (char *c = key; *c; c++)
-      if (!isprint((unsigned char)*c)) *c = '?';
-    for (char *c = val; *c; c++)
-      if (!isprint((unsigned char)*c)) *c = '?';
     int k = 0;
-    while (k < NKEYS && strcmp(key, keys[k])) k++;
+    while (k < NKEYS && strcmp(ln.key, keys[k])) k++;
     if (k == NKEYS) {
       rc = lsph_fail(e, LSPH_EDATA,
                      "%s: line %ld: unknown key '%.40s' (known: name, density, viscosity, "
-                     "cohesion, friction_angle)", path, ln, key);
+                     "cohesion, friction_angle)", path, ln.line, ln.key);
       break;
     }
-    char *end;
-    errno = 0;
-    double v = strtod(val, &end);
-    if (!*val || *end || errno || !isfinite(v)) {
-      rc = lsph_fail(e, LSPH_EDATA, "%s: line %ld: %s: '%.40s' is not a number", path, ln,
-                     key, val);
-      break;
-    }
-    *dst[k] = v;
+    if ((rc = lsph_kv_number(&ln, path, dst[k], e))) break;
     seen[k] = 1;
   }
   fclose(fp);

@@ -1,0 +1,314 @@
+/* `sample`: the design, its table and the two back-ends (lsph/ensemble.h). */
+#define _XOPEN_SOURCE 700
+#include <errno.h>
+#include <ftw.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "ensemble_internal.h"
+
+int lsph_member_width(long n) {
+  int w = 1;
+  for (long m = n - 1; m >= 10; m /= 10) w++;
+  return w < 3 ? 3 : w;
+}
+
+/* The whole of a (small) file, malloc'd and NUL-terminated; NULL with errno. */
+char *lsph_slurp(const char *path, size_t *len) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return NULL;
+  size_t cap = 4096, n = 0;
+  char *buf = malloc(cap + 1);
+  size_t got;
+  while (buf && (got = fread(buf + n, 1, cap - n, fp)) > 0) {
+    n += got;
+    if (n == cap) {
+      char *b = realloc(buf, 2 * cap + 1);
+      if (!b) {
+        free(buf);
+        buf = NULL;
+        errno = ENOMEM;
+        break;
+      }
+      buf = b;
+      cap *= 2;
+    }
+  }
+  int bad = ferror(fp);
+  fclose(fp);
+  if (buf && bad) {
+    free(buf);
+    errno = EIO;
+    return NULL;
+  }
+  if (buf) buf[n] = '\0';
+  if (len) *len = n;
+  return buf;
+}
+
+/* Write text to path through a temporary beside it and a rename. */
+int lsph_write_atomic(const char *path, const char *text, size_t len, int mode,
+                      lsph_error *e) {
+  char tmp[LSPH_PATH_LEN + 16];
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *fp = fopen(tmp, "wb");
+  if (!fp) return lsph_fail(e, LSPH_EIO, "%s: %s", tmp, strerror(errno));
+  int ok = fwrite(text, 1, len, fp) == len;
+  ok = (fclose(fp) == 0) && ok;
+  if (ok && mode) ok = chmod(tmp, (mode_t)mode) == 0;
+  if (!ok || rename(tmp, path)) {
+    int err = errno;
+    unlink(tmp);
+    return lsph_fail(e, LSPH_EIO, "%s: %s", path, strerror(err));
+  }
+  return LSPH_OK;
+}
+
+/* A growing text buffer. */
+typedef struct text {
+  char *s;
+  size_t n, cap;
+  int oom;
+} text;
+
+static void tprintf(text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void tprintf(text *t, const char *fmt, ...) {
+  if (t->oom) return;
+  for (;;) {
+    va_list ap;
+    va_start(ap, fmt);
+    int m = vsnprintf(t->s ? t->s + t->n : NULL, t->s ? t->cap - t->n : 0, fmt, ap);
+    va_end(ap);
+    if (m < 0) {
+      t->oom = 1;
+      return;
+    }
+    if (t->s && t->n + (size_t)m < t->cap) {
+      t->n += (size_t)m;
+      return;
+    }
+    size_t cap = (t->cap ? 2 * t->cap : 4096) + (size_t)m;
+    char *s = realloc(t->s, cap);
+    if (!s) {
+      t->oom = 1;
+      return;
+    }
+    t->s = s;
+    t->cap = cap;
+  }
+}
+
+static int rm_entry(const char *p, const struct stat *sb, int flag, struct FTW *f) {
+  (void)sb;
+  (void)f;
+  return flag == FTW_DP ? rmdir(p) : unlink(p);
+}
+
+static int remove_tree(const char *path, lsph_error *e) {
+  struct stat st;
+  if (lstat(path, &st)) return errno == ENOENT ? LSPH_OK : lsph_fail(e, LSPH_EIO, "%s: %s", path, strerror(errno));
+  if (nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS))
+    return lsph_fail(e, LSPH_EIO, "%s: cannot remove: %s", path, strerror(errno));
+  return LSPH_OK;
+}
+
+/* Member i's value of input j as text (the table's cell). */
+static void cell(const lsph_ensemble_input *in, double u, char *out, size_t len) {
+  double v = lsph_ensemble_value(in, u);
+  if (in->dist == LSPH_DIST_CHOICE) snprintf(out, len, "%s", in->choice_text[(int)v]);
+  else snprintf(out, len, "%.17g", v);
+}
+
+/* '$' doubled for make. */
+static void make_text(text *t, const char *s) {
+  for (; *s; s++) tprintf(t, *s == '$' ? "$$" : "%c", *s);
+}
+
+int lsph_ensemble_sample(const lsph_sample_options *o, const lsph_log *lg, lsph_error *e) {
+  lsph_study s;
+  int st = lsph_study_read(o->study, &s, e);
+  if (st) return st;
+  size_t slen;
+  char *study_text = lsph_slurp(o->study, &slen);
+  if (!study_text) return lsph_fail(e, LSPH_EIO, "%s: %s", o->study, strerror(errno));
+  char p[LSPH_PATH_LEN + 64], dir[PATH_MAX];
+  double *u = NULL;
+  text csv = {0}, mk = {0}, sl = {0};
+  /* the folder: new, this study's, or (with overwrite) another's */
+  if (mkdir(o->dir, 0777) && errno != EEXIST) {
+    st = lsph_fail(e, LSPH_EIO, "%s: %s", o->dir, strerror(errno));
+    goto done;
+  }
+  if (!realpath(o->dir, dir) || strlen(dir) >= LSPH_PATH_LEN) {
+    st = lsph_fail(e, LSPH_EIO, "%s: %s", o->dir, strerror(errno));
+    goto done;
+  }
+  snprintf(p, sizeof p, "%s/study.toml", dir);
+  char *old = lsph_slurp(p, NULL);
+  snprintf(p, sizeof p, "%s/members", dir);
+  int has_members = access(p, F_OK) == 0;
+  snprintf(p, sizeof p, "%s/samples.csv", dir);
+  int has_samples = access(p, F_OK) == 0;
+  int same = old && !strcmp(old, study_text);
+  free(old);
+  if ((has_members || has_samples) && !same) {
+    if (!o->overwrite) {
+      st = lsph_fail(e, LSPH_EUSAGE,
+                     "%s: holds the members of another study file (not %s); --overwrite "
+                     "replaces them", o->dir, o->study);
+      goto done;
+    }
+    snprintf(p, sizeof p, "%s/members", dir);
+    if ((st = remove_tree(p, e))) goto done;
+    snprintf(p, sizeof p, "%s/products", dir);
+    if ((st = remove_tree(p, e))) goto done;
+    lsph_logf(lg, LSPH_LOG_WARN, "%s: members of another study removed", o->dir);
+  }
+  snprintf(p, sizeof p, "%s/slurm", dir);
+  if (mkdir(p, 0777) && errno != EEXIST) {
+    st = lsph_fail(e, LSPH_EIO, "%s: %s", p, strerror(errno));
+    goto done;
+  }
+
+  size_t n = (size_t)s.members;
+  int k = s.ninputs;
+  u = malloc(n * (size_t)(k ? k : 1) * sizeof *u);
+  if (!u) {
+    st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", o->study);
+    goto done;
+  }
+  if ((st = lsph_lhs(n, k, s.seed, u, e))) goto done;
+  int w = lsph_member_width(s.members);
+
+  /* samples.csv */
+  tprintf(&csv, "member");
+  for (int j = 0; j < k; j++) tprintf(&csv, ",%s", lsph_param_name(s.input[j].param));
+  tprintf(&csv, "\n");
+  for (size_t i = 0; i < n; i++) {
+    tprintf(&csv, "%0*zu", w, i);
+    for (int j = 0; j < k; j++) {
+      char c[LSPH_PATH_LEN];
+      cell(&s.input[j], u[i * (size_t)k + (size_t)j], c, sizeof c);
+      tprintf(&csv, ",%s", c);
+    }
+    tprintf(&csv, "\n");
+  }
+
+  /* the Makefile */
+  tprintf(&mk,
+          "# The members of the study %s, generated by lsph-ensemble sample\n"
+          "# (docs/ensembles.md); sample again rather than edit.\n"
+          "#   make -C %s -j N          every member not yet done (a rerun redoes\n"
+          "#                              only the missing and failed ones)\n"
+          "#   make -C %s member-NNN    one member (what each Slurm task runs)\n"
+          "# Each stage writes a temporary and renames it when it succeeded; a\n"
+          "# stage that fails writes members/NNN/failed (its name and exit status)\n"
+          "# and its messages are in members/NNN/log.\n",
+          o->study, dir, dir);
+  tprintf(&mk, "LSPH ?= ");
+  make_text(&mk, o->programs ? o->programs : "");
+  tprintf(&mk, "\nSHELL := /bin/bash\nMAKEFLAGS += --keep-going\n"
+               "export OMP_NUM_THREADS := %d\nexport OMP_WAIT_POLICY ?= passive\n", s.threads);
+  tprintf(&mk, "DEM := %s\nSPACING := %.17g\nDEM2BND_OPTIONS := ", s.dem, s.spacing);
+  if (s.crs[0]) tprintf(&mk, "--t_srs %s ", s.crs);
+  make_text(&mk, s.dem2bnd_options);
+  tprintf(&mk, "\nSEED_OPTIONS := ");
+  make_text(&mk, s.seed_options);
+  tprintf(&mk, "\nRUN_OPTIONS := ");
+  make_text(&mk, s.run_options);
+  tprintf(&mk, " -j %d\n", s.threads);
+  tprintf(&mk, "MEMBERS :=");
+  for (size_t i = 0; i < n; i++) tprintf(&mk, " %0*zu", w, i);
+  tprintf(&mk,
+          "\n\n.PHONY: all $(MEMBERS:%%=member-%%)\n.DELETE_ON_ERROR:\n.SECONDARY:\n"
+          "all: $(MEMBERS:%%=members/%%/done)\n"
+          "member-%%: members/%%/done ;\n\n"
+          "# each member's values: samples.csv's row (release, thickness, material)\n");
+  for (size_t i = 0; i < n; i++) {
+    double v[LSPH_NPARAMS] = {s.friction_angle, s.cohesion, s.viscosity, s.density,
+                              s.thickness, 0};
+    const char *release = s.release;
+    for (int j = 0; j < k; j++) {
+      const lsph_ensemble_input *in = &s.input[j];
+      double x = lsph_ensemble_value(in, u[i * (size_t)k + (size_t)j]);
+      if (in->param == LSPH_PARAM_RELEASE) release = in->choice_text[(int)x];
+      else v[in->param] = in->dist == LSPH_DIST_CHOICE ? in->choice_value[(int)x] : x;
+    }
+    tprintf(&mk, "REL_%0*zu := %s\nTH_%0*zu := %.17g\n", w, i, release, w, i,
+            v[LSPH_PARAM_THICKNESS]);
+    tprintf(&mk, "MAT_%0*zu := --material-name member%0*zu --density %.17g --viscosity %.17g "
+                 "--cohesion %.17g --friction-angle %.17g\n", w, i, w, i,
+            v[LSPH_PARAM_DENSITY], v[LSPH_PARAM_VISCOSITY], v[LSPH_PARAM_COHESION],
+            v[LSPH_PARAM_FRICTION_ANGLE]);
+  }
+  tprintf(&mk,
+          "\n# stage NAME,COMMAND: COMMAND writes $@.tmp, renamed to $@ when it succeeds\n"
+          "stage = { $(2); } 2>> $(@D)/log && mv -f $@.tmp $@ || { rc=$$?; rm -rf $@.tmp; "
+          "echo \"$(1): exit $$rc\" > $(@D)/failed; exit 1; }\n\n"
+          "members/%%/terrain.h5:\n"
+          "\t@mkdir -p $(@D) && rm -f $(@D)/failed && echo \"member $*\" > $(@D)/log\n"
+          "\t@$(call stage,dem2bnd,$(LSPH)lsph-dem2bnd $(DEM) -s $(SPACING) $(DEM2BND_OPTIONS)%s "
+          "-q -o $@.tmp)\n\n"
+          "members/%%/seeded.h5: members/%%/terrain.h5\n"
+          "\t@rm -f $(@D)/failed\n"
+          "\t@$(call stage,seed,$(LSPH)lsph-seed $< --release $(REL_$*) --thickness $(TH_$*) "
+          "$(MAT_$*) $(SEED_OPTIONS) -q -o $@.tmp)\n\n"
+          "members/%%/run.h5: members/%%/seeded.h5\n"
+          "\t@rm -f $(@D)/failed\n"
+          "\t@$(call stage,run,$(LSPH)lsph-run $< $(RUN_OPTIONS) -q -o $@.tmp)\n"
+          "\t@if [ -f $@.tmp.xmf ]; then sed 's|$(@F).tmp|$(@F)|g' $@.tmp.xmf > $@.xmf && "
+          "rm -f $@.tmp.xmf; fi\n\n"
+          "members/%%/done: members/%%/run.h5\n"
+          "\t@rm -rf $(@D)/failed $(@D)/rasters $(@D)/rasters.tmp\n"
+          "\t@$(call stage,post,$(LSPH)lsph-post $< -q --rasters $(@D)/rasters.tmp > "
+          "$(@D)/summary.tsv && mv $(@D)/rasters.tmp $(@D)/rasters && echo ok > $@.tmp)\n"
+          "\t@echo \"member $*: done\"\n",
+          s.reach ? " --reach $(REL_$*) --reach-thickness $(TH_$*)" : "");
+
+  /* the Slurm job array */
+  tprintf(&sl,
+          "#!/bin/bash\n"
+          "# The members of the study %s as a Slurm job array, one task per\n"
+          "# member, each running that member's Makefile target (the same layout\n"
+          "# as make -C DIR -j N). Generated by lsph-ensemble sample.\n"
+          "#   sbatch %s/slurm.sh\n"
+          "#SBATCH --job-name=lsph-ensemble\n"
+          "#SBATCH --array=0-%zu\n"
+          "#SBATCH --ntasks=1\n"
+          "#SBATCH --cpus-per-task=%d\n"
+          "#SBATCH --time=%s\n"
+          "#SBATCH --mem=%s\n"
+          "#SBATCH --output=%s/slurm/%%A_%%a.out\n",
+          o->study, dir, n - 1, s.slurm_cpus, s.slurm_time, s.slurm_mem, dir);
+  if (s.slurm_partition[0]) tprintf(&sl, "#SBATCH --partition=%s\n", s.slurm_partition);
+  if (s.slurm_account[0]) tprintf(&sl, "#SBATCH --account=%s\n", s.slurm_account);
+  tprintf(&sl, "set -u\nid=$(printf '%%0%dd' \"$SLURM_ARRAY_TASK_ID\")\n"
+               "exec make --no-print-directory -C %s \"member-$id\"\n", w, dir);
+
+  if (csv.oom || mk.oom || sl.oom) {
+    st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", o->study);
+    goto done;
+  }
+  snprintf(p, sizeof p, "%s/study.toml", dir);
+  if ((st = lsph_write_atomic(p, study_text, slen, 0, e))) goto done;
+  snprintf(p, sizeof p, "%s/samples.csv", dir);
+  if ((st = lsph_write_atomic(p, csv.s, csv.n, 0, e))) goto done;
+  snprintf(p, sizeof p, "%s/Makefile", dir);
+  if ((st = lsph_write_atomic(p, mk.s, mk.n, 0, e))) goto done;
+  snprintf(p, sizeof p, "%s/slurm.sh", dir);
+  if ((st = lsph_write_atomic(p, sl.s, sl.n, 0755, e))) goto done;
+  lsph_logf(lg, LSPH_LOG_INFO, "%ld members of %d inputs (Latin hypercube, seed %llu) in %s",
+            s.members, k, (unsigned long long)s.seed, dir);
+done:
+  free(study_text);
+  free(u);
+  free(csv.s);
+  free(mk.s);
+  free(sl.s);
+  return st;
+}

@@ -1,0 +1,457 @@
+/* The study file (docs/ensembles.md): the TOML subset of lsph/keyvalue.h,
+ * tables [study], [scene], [products], [slurm] and one [input.NAME] per
+ * uncertain input. */
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "lsph/ensemble.h"
+#include "lsph/keyvalue.h"
+#include "lsph/material.h"
+
+static const char *param_names[LSPH_NPARAMS] = {"friction_angle", "cohesion", "viscosity",
+                                                "density", "thickness", "release"};
+
+const char *lsph_param_name(int p) {
+  return p >= 0 && p < LSPH_NPARAMS ? param_names[p] : "?";
+}
+
+/* What one [input.NAME] table said, checked once the file is read. */
+typedef struct raw_input {
+  long line; /* its header */
+  char dist[32];
+  int has_min, has_max, has_mean, has_sd, has_mu, has_sigma, nvalues, nweights;
+  int quoted;
+  double min, max, mean, sd, mu, sigma;
+  double weight[LSPH_ENSEMBLE_MAX_CHOICES];
+  char values[LSPH_ENSEMBLE_MAX_CHOICES][LSPH_PATH_LEN];
+} raw_input;
+
+/* Characters a path or option may not hold: the Makefile and the shell
+ * carry them as they are. */
+static int unsafe(const char *s, int spaces_ok) {
+  for (const char *c = s; *c; c++)
+    if (strchr("$#'\"\\`;|&<>(){}*?", *c) || (!spaces_ok && (*c == ' ' || *c == '\t')))
+      return 1;
+  return 0;
+}
+
+/* path relative to the study file's folder, made absolute; checked to be a
+ * readable file. */
+static int resolve(int check, const char *study, const char *base, long line, const char *table,
+                   const char *key, const char *in, char *out, lsph_error *e) {
+  if (!*in) return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] %s: empty", study, line, table, key);
+  int n = in[0] == '/' ? snprintf(out, LSPH_PATH_LEN, "%s", in)
+                       : snprintf(out, LSPH_PATH_LEN, "%s/%s", base, in);
+  if (n >= LSPH_PATH_LEN)
+    return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] %s: path too long", study, line, table, key);
+  if (unsafe(out, 0))
+    return lsph_fail(e, LSPH_EDATA,
+                     "%s: line %ld: [%s] %s: '%.200s' holds a space or a shell/make character",
+                     study, line, table, key, out);
+  if (check && access(out, R_OK))
+    return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] %s: %.300s: %s", study, line, table, key,
+                     out, strerror(errno));
+  return LSPH_OK;
+}
+
+static int as_count(const lsph_kv_line *ln, const char *path, double lo, double hi, long *v,
+                    lsph_error *e) {
+  double x;
+  int st = lsph_kv_number(ln, path, &x, e);
+  if (st) return st;
+  if (x != floor(x) || x < lo || x > hi)
+    return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] %s: %g is not a whole number in %g to %g",
+                     path, ln->line, ln->table, ln->key, x, lo, hi);
+  *v = (long)x;
+  return LSPH_OK;
+}
+
+/* A number or an array of numbers into v (at most max). */
+static int numbers(lsph_kv_line *ln, const char *path, double *v, int max, int *n,
+                   lsph_error *e) {
+  if (ln->value[0] != '[') {
+    *n = 1;
+    return lsph_kv_number(ln, path, v, e);
+  }
+  char *items[LSPH_ENSEMBLE_MAX_CHOICES];
+  int q, st = lsph_kv_array(ln, path, items, max, n, &q, e);
+  if (st) return st;
+  if (q)
+    return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] %s: expected numbers", path, ln->line,
+                     ln->table, ln->key);
+  for (int i = 0; i < *n; i++) {
+    lsph_kv_line one = *ln;
+    one.value = items[i];
+    if ((st = lsph_kv_number(&one, path, &v[i], e))) return st;
+  }
+  return LSPH_OK;
+}
+
+static int unknown(const lsph_kv_line *ln, const char *path, const char *known,
+                   lsph_error *e) {
+  return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s]: unknown key '%.60s' (known: %s)", path,
+                   ln->line, ln->table, ln->key, known);
+}
+
+static int check_input(const lsph_study *s, const raw_input *r, lsph_ensemble_input *in,
+                       const char *base, lsph_error *e) {
+  const char *p = s->path;
+  const char *name = lsph_param_name(in->param);
+  long l = r->line;
+#define NEED(flag, key)                                                                     \
+  if (!(flag))                                                                              \
+    return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: a %s distribution needs '%s'", \
+                     p, l, name, r->dist, key)
+#define NOT(flag, key)                                                                         \
+  if (flag)                                                                                    \
+    return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: '%s' is no parameter of a %s " \
+                     "distribution", p, l, name, key, r->dist)
+  if (!r->dist[0])
+    return lsph_fail(e, LSPH_EDATA,
+                     "%s: line %ld: [input.%s]: no 'distribution' (uniform, normal, lognormal, "
+                     "choice)", p, l, name);
+  in->lo = -INFINITY;
+  in->hi = INFINITY;
+  if (in->param == LSPH_PARAM_RELEASE && strcmp(r->dist, "choice"))
+    return lsph_fail(e, LSPH_EDATA,
+                     "%s: line %ld: [input.release]: distribution must be \"choice\" (of files)",
+                     p, l);
+  if (!strcmp(r->dist, "uniform")) {
+    in->dist = LSPH_DIST_UNIFORM;
+    NEED(r->has_min, "min");
+    NEED(r->has_max, "max");
+    NOT(r->has_mean, "mean"); NOT(r->has_sd, "sd"); NOT(r->has_mu, "mu");
+    NOT(r->has_sigma, "sigma"); NOT(r->nvalues, "values"); NOT(r->nweights, "weights");
+    if (!(r->min < r->max))
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: empty range: min %g >= max %g",
+                       p, l, name, r->min, r->max);
+    in->a = r->min;
+    in->b = r->max;
+  } else if (!strcmp(r->dist, "normal") || !strcmp(r->dist, "lognormal")) {
+    int normal = r->dist[0] == 'n';
+    in->dist = normal ? LSPH_DIST_NORMAL : LSPH_DIST_LOGNORMAL;
+    NEED(normal ? r->has_mean : r->has_mu, normal ? "mean" : "mu");
+    NEED(normal ? r->has_sd : r->has_sigma, normal ? "sd" : "sigma");
+    NOT(normal ? r->has_mu : r->has_mean, normal ? "mu" : "mean");
+    NOT(normal ? r->has_sigma : r->has_sd, normal ? "sigma" : "sd");
+    NOT(r->nvalues, "values"); NOT(r->nweights, "weights");
+    in->a = normal ? r->mean : r->mu;
+    in->b = normal ? r->sd : r->sigma;
+    if (!(in->b > 0))
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: %s %g must be > 0", p, l, name,
+                       normal ? "sd" : "sigma", in->b);
+    if (r->has_min) in->lo = r->min;
+    if (r->has_max) in->hi = r->max;
+    if (!normal && r->has_min && !(r->min > 0))
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: a lognormal's min must be > 0",
+                       p, l, name);
+    if (!(in->lo < in->hi))
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: empty range: min %g >= max %g",
+                       p, l, name, in->lo, in->hi);
+  } else if (!strcmp(r->dist, "choice")) {
+    in->dist = LSPH_DIST_CHOICE;
+    NEED(r->nvalues, "values");
+    NOT(r->has_min, "min"); NOT(r->has_max, "max"); NOT(r->has_mean, "mean");
+    NOT(r->has_sd, "sd"); NOT(r->has_mu, "mu"); NOT(r->has_sigma, "sigma");
+    int files = in->param == LSPH_PARAM_RELEASE;
+    if (files != r->quoted)
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: values must be %s", p, l, name,
+                       files ? "\"file names\"" : "numbers");
+    if (r->nweights && r->nweights != r->nvalues)
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: %d weights for %d values", p, l,
+                       name, r->nweights, r->nvalues);
+    in->nchoices = r->nvalues;
+    double sum = 0;
+    for (int i = 0; i < r->nvalues; i++) {
+      double w = r->nweights ? r->weight[i] : 1;
+      if (!(w > 0))
+        return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [input.%s]: weight %g must be > 0", p, l,
+                         name, w);
+      in->weight[i] = w;
+      sum += w;
+      if (files) {
+        int st = resolve(s->check_files, p, base, l, "input.release", "values", r->values[i],
+                         in->choice_text[i], e);
+        if (st) return st;
+      } else {
+        lsph_kv_line one = {.line = l};
+        one.key = "values";
+        one.value = (char *)r->values[i];
+        int st = lsph_kv_number(&one, p, &in->choice_value[i], e);
+        if (st) return st;
+        snprintf(in->choice_text[i], LSPH_PATH_LEN, "%.17g", in->choice_value[i]);
+      }
+    }
+    for (int i = 0; i < r->nvalues; i++) in->weight[i] /= sum;
+  } else {
+    return lsph_fail(e, LSPH_EDATA,
+                     "%s: line %ld: [input.%s] distribution: unknown '%.40s' (uniform, normal, "
+                     "lognormal, choice)", p, l, name, r->dist);
+  }
+#undef NEED
+#undef NOT
+  return LSPH_OK;
+}
+
+static int read_file(const char *path, lsph_study *s, raw_input *raw, char *base,
+                     lsph_error *e) {
+  FILE *fp = fopen(path, "r");
+  if (!fp) return lsph_fail(e, LSPH_EIO, "%s: %s", path, strerror(errno));
+  lsph_kv_line ln = {0};
+  int st, cur = -1; /* the input of the current [input.NAME], -1 for another table */
+  long members = 0;
+  int have_members = 0;
+  char tmp[LSPH_PATH_LEN];
+  while (!(st = lsph_kv_next(fp, path, &ln, e)) && !ln.eof) {
+    const char *t = ln.table, *k = ln.key;
+    if (ln.header) {
+      cur = -1;
+      if (!strncmp(t, "input.", 6)) {
+        int p = 0;
+        while (p < LSPH_NPARAMS && strcmp(t + 6, param_names[p])) p++;
+        if (p == LSPH_NPARAMS) {
+          st = lsph_fail(e, LSPH_EDATA,
+                         "%s: line %ld: [%.60s]: unknown parameter '%.40s' (known: "
+                         "friction_angle, cohesion, viscosity, density, thickness, release)",
+                         path, ln.line, t, t + 6);
+          break;
+        }
+        for (int j = 0; j < s->ninputs; j++)
+          if (s->input[j].param == p) {
+            st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] given twice", path, ln.line, t);
+            goto out;
+          }
+        if (s->ninputs == LSPH_ENSEMBLE_MAX_INPUTS) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: more than %d inputs", path, ln.line,
+                         LSPH_ENSEMBLE_MAX_INPUTS);
+          break;
+        }
+        cur = s->ninputs++;
+        s->input[cur].param = p;
+        raw[cur].line = ln.line;
+      } else if (strcmp(t, "study") && strcmp(t, "scene") && strcmp(t, "products") &&
+                 strcmp(t, "slurm")) {
+        st = lsph_fail(e, LSPH_EDATA,
+                       "%s: line %ld: unknown table [%.60s] (known: study, scene, products, "
+                       "slurm, input.NAME)", path, ln.line, t);
+        break;
+      }
+      continue;
+    }
+    if (!t[0]) {
+      st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: key '%.60s' before any [table]", path,
+                     ln.line, k);
+      break;
+    }
+    if (!strcmp(t, "study")) {
+      if (!strcmp(k, "members")) {
+        double x;
+        if ((st = lsph_kv_number(&ln, path, &x, e))) break;
+        if (!(x >= 1) || x != floor(x) || x > LSPH_ENSEMBLE_MAX_MEMBERS) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [study] members: %g must be a whole "
+                         "number from 1 to %d", path, ln.line, x, LSPH_ENSEMBLE_MAX_MEMBERS);
+          break;
+        }
+        members = (long)x;
+        have_members = 1;
+      } else if (!strcmp(k, "seed")) {
+        long v = 0;
+        if ((st = as_count(&ln, path, 0, 9007199254740992.0, &v, e))) break;
+        s->seed = (uint64_t)v;
+      } else if (!strcmp(k, "sampling")) {
+        if ((st = lsph_kv_string(&ln, path, 0, tmp, sizeof tmp, e))) break;
+        if (strcmp(tmp, "lhs")) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [study] sampling: unknown '%.40s' (lhs)",
+                         path, ln.line, tmp);
+          break;
+        }
+      } else {
+        st = unknown(&ln, path, "members, seed, sampling", e);
+        break;
+      }
+    } else if (!strcmp(t, "scene")) {
+      char *dst = NULL;
+      size_t len = 0;
+      int file = 0;
+      if (!strcmp(k, "dem")) dst = s->dem, file = 1;
+      else if (!strcmp(k, "release")) dst = s->release, file = 1;
+      else if (!strcmp(k, "material")) dst = s->material, file = 1;
+      else if (!strcmp(k, "crs")) dst = s->crs, len = sizeof s->crs;
+      else if (!strcmp(k, "dem2bnd_options")) dst = s->dem2bnd_options, len = sizeof s->dem2bnd_options;
+      else if (!strcmp(k, "seed_options")) dst = s->seed_options, len = sizeof s->seed_options;
+      else if (!strcmp(k, "run_options")) dst = s->run_options, len = sizeof s->run_options;
+      if (file) {
+        if ((st = lsph_kv_string(&ln, path, 0, tmp, sizeof tmp, e))) break;
+        if ((st = resolve(s->check_files, path, base, ln.line, "scene", k, tmp, dst, e))) break;
+      } else if (dst) {
+        if ((st = lsph_kv_string(&ln, path, 0, dst, len, e))) break;
+        if (unsafe(dst, 1)) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] %s: holds a shell/make character "
+                         "($#'\"\\`;|&<>(){}*?)", path, ln.line, k);
+          break;
+        }
+      } else if (!strcmp(k, "spacing") || !strcmp(k, "thickness")) {
+        double *v = k[0] == 's' ? &s->spacing : &s->thickness;
+        if ((st = lsph_kv_number(&ln, path, v, e))) break;
+        if (!(*v > 0)) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] %s: %g must be > 0", path,
+                         ln.line, k, *v);
+          break;
+        }
+      } else if (!strcmp(k, "reach")) {
+        if (strcmp(ln.value, "true") && strcmp(ln.value, "false")) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] reach: expected true or false",
+                         path, ln.line);
+          break;
+        }
+        s->reach = ln.value[0] == 't';
+      } else if (!strcmp(k, "threads")) {
+        long v = 0;
+        if ((st = as_count(&ln, path, 1, 1024, &v, e))) break;
+        s->threads = (int)v;
+      } else {
+        st = unknown(&ln, path, "dem, spacing, crs, release, thickness, material, reach, "
+                     "threads, dem2bnd_options, seed_options, run_options", e);
+        break;
+      }
+    } else if (!strcmp(t, "products")) {
+      if (!strcmp(k, "reach_depth")) {
+        if ((st = lsph_kv_number(&ln, path, &s->reach_depth, e))) break;
+        if (!(s->reach_depth >= 0)) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [products] reach_depth must be >= 0",
+                         path, ln.line);
+          break;
+        }
+      } else if (!strcmp(k, "depth") || !strcmp(k, "speed") || !strcmp(k, "pressure")) {
+        double *v = k[0] == 'd' ? s->depth : k[0] == 's' ? s->speed : s->pressure;
+        int *n = k[0] == 'd' ? &s->ndepth : k[0] == 's' ? &s->nspeed : &s->npressure;
+        if ((st = numbers(&ln, path, v, LSPH_ENSEMBLE_MAX_THRESHOLDS, n, e))) break;
+        for (int i = 0; i < *n; i++)
+          if (!(v[i] >= 0)) {
+            st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [products] %s: threshold %g < 0", path,
+                           ln.line, k, v[i]);
+            goto out;
+          }
+      } else {
+        st = unknown(&ln, path, "reach_depth, depth, speed, pressure", e);
+        break;
+      }
+    } else if (!strcmp(t, "slurm")) {
+      char *dst = !strcmp(k, "time") ? s->slurm_time : !strcmp(k, "mem") ? s->slurm_mem
+                : !strcmp(k, "partition") ? s->slurm_partition
+                : !strcmp(k, "account") ? s->slurm_account : NULL;
+      size_t len = !strcmp(k, "time") ? sizeof s->slurm_time : !strcmp(k, "mem") ? sizeof s->slurm_mem
+                 : !strcmp(k, "partition") ? sizeof s->slurm_partition : sizeof s->slurm_account;
+      if (dst) {
+        if ((st = lsph_kv_string(&ln, path, 0, dst, len, e))) break;
+        if (unsafe(dst, 0)) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [slurm] %s: holds a space or a shell "
+                         "character", path, ln.line, k);
+          break;
+        }
+      } else if (!strcmp(k, "cpus_per_task")) {
+        long v = 0;
+        if ((st = as_count(&ln, path, 1, 1024, &v, e))) break;
+        s->slurm_cpus = (int)v;
+      } else {
+        st = unknown(&ln, path, "time, mem, cpus_per_task, partition, account", e);
+        break;
+      }
+    } else { /* [input.NAME] */
+      raw_input *r = &raw[cur];
+      struct { const char *key; int *has; double *v; } num[] = {
+          {"min", &r->has_min, &r->min}, {"max", &r->has_max, &r->max},
+          {"mean", &r->has_mean, &r->mean}, {"sd", &r->has_sd, &r->sd},
+          {"mu", &r->has_mu, &r->mu}, {"sigma", &r->has_sigma, &r->sigma}};
+      int i = 0;
+      while (i < 6 && strcmp(k, num[i].key)) i++;
+      if (i < 6) {
+        if ((st = lsph_kv_number(&ln, path, num[i].v, e))) break;
+        *num[i].has = 1;
+      } else if (!strcmp(k, "distribution")) {
+        if ((st = lsph_kv_string(&ln, path, 0, r->dist, sizeof r->dist, e))) break;
+      } else if (!strcmp(k, "values")) {
+        char *items[LSPH_ENSEMBLE_MAX_CHOICES];
+        if ((st = lsph_kv_array(&ln, path, items, LSPH_ENSEMBLE_MAX_CHOICES, &r->nvalues,
+                                &r->quoted, e)))
+          break;
+        if (!r->nvalues) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] values: empty", path, ln.line, t);
+          break;
+        }
+        for (int v = 0; v < r->nvalues; v++)
+          snprintf(r->values[v], LSPH_PATH_LEN, "%s", items[v]);
+      } else if (!strcmp(k, "weights")) {
+        if ((st = numbers(&ln, path, r->weight, LSPH_ENSEMBLE_MAX_CHOICES, &r->nweights, e)))
+          break;
+      } else {
+        st = unknown(&ln, path, "distribution, min, max, mean, sd, mu, sigma, values, weights",
+                     e);
+        break;
+      }
+    }
+  }
+out:
+  fclose(fp);
+  if (st) return st;
+  if (!have_members)
+    return lsph_fail(e, LSPH_EDATA, "%s: [study] members: not given", path);
+  s->members = members;
+  return LSPH_OK;
+}
+
+static int study_read(const char *path, lsph_study *s, int check, lsph_error *e) {
+  memset(s, 0, sizeof *s);
+  s->check_files = check;
+  s->seed = 1;
+  s->threads = 1;
+  s->slurm_cpus = 1;
+  snprintf(s->slurm_time, sizeof s->slurm_time, "01:00:00");
+  snprintf(s->slurm_mem, sizeof s->slurm_mem, "2G");
+  snprintf(s->run_options, sizeof s->run_options, "--until-rest --max-time 150");
+  if (strlen(path) >= sizeof s->path)
+    return lsph_fail(e, LSPH_EDATA, "%.100s...: path too long", path);
+  snprintf(s->path, sizeof s->path, "%s", path);
+  char base[LSPH_PATH_LEN], real[PATH_MAX];
+  if (!realpath(path, real)) return lsph_fail(e, LSPH_EIO, "%s: %s", path, strerror(errno));
+  char *slash = strrchr(real, '/');
+  snprintf(base, sizeof base, "%.*s", slash == real ? 1 : (int)(slash - real), real);
+  raw_input *raw = calloc(LSPH_ENSEMBLE_MAX_INPUTS, sizeof *raw);
+  if (!raw) return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", path);
+  int st = read_file(path, s, raw, base, e);
+  for (int j = 0; !st && j < s->ninputs; j++) st = check_input(s, &raw[j], &s->input[j], base, e);
+  free(raw);
+  if (st) return st;
+  int varies[LSPH_NPARAMS] = {0};
+  for (int j = 0; j < s->ninputs; j++) varies[s->input[j].param] = 1;
+  if (!s->dem[0]) return lsph_fail(e, LSPH_EDATA, "%s: [scene] dem: not given", path);
+  if (!(s->spacing > 0)) return lsph_fail(e, LSPH_EDATA, "%s: [scene] spacing: not given", path);
+  if (!s->material[0]) return lsph_fail(e, LSPH_EDATA, "%s: [scene] material: not given", path);
+  if (!s->release[0] && !varies[LSPH_PARAM_RELEASE])
+    return lsph_fail(e, LSPH_EDATA, "%s: [scene] release: not given (nor an [input.release])",
+                     path);
+  if (!(s->thickness > 0) && !varies[LSPH_PARAM_THICKNESS])
+    return lsph_fail(e, LSPH_EDATA,
+                     "%s: [scene] thickness: not given (nor an [input.thickness])", path);
+  if (!check) return LSPH_OK;
+  lsph_material m;
+  if ((st = lsph_material_read(s->material, &m, e))) return st;
+  s->density = m.density;
+  s->viscosity = m.viscosity;
+  s->cohesion = m.cohesion;
+  s->friction_angle = m.friction_angle_deg;
+  return LSPH_OK;
+}
+
+int lsph_study_read(const char *path, lsph_study *s, lsph_error *e) {
+  return study_read(path, s, 1, e);
+}
+
+int lsph_study_read_unchecked(const char *path, lsph_study *s, lsph_error *e) {
+  return study_read(path, s, 0, e);
+}

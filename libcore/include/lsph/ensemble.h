@@ -1,0 +1,145 @@
+/* Ensembles (docs/ensembles.md): a study file (TOML) names a base scene,
+ * uncertain inputs with distributions and a member count; `sample` draws a
+ * Latin hypercube and writes the table (samples.csv) with a Makefile and a
+ * Slurm job-array script that run every member's pipeline through the four
+ * programs; `products` reads the members' rasters and figures back into
+ * probability rasters, distributions and rank correlations. The library
+ * writes files and never runs a program: the Makefile (make, Slurm) does. */
+#ifndef LSPH_ENSEMBLE_H
+#define LSPH_ENSEMBLE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "lsph/log.h"
+#include "lsph/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum lsph_dist { LSPH_DIST_UNIFORM, LSPH_DIST_NORMAL, LSPH_DIST_LOGNORMAL, LSPH_DIST_CHOICE };
+
+#define LSPH_ENSEMBLE_MAX_INPUTS 8
+#define LSPH_ENSEMBLE_MAX_CHOICES 32
+#define LSPH_ENSEMBLE_MAX_THRESHOLDS 8
+#define LSPH_ENSEMBLE_MAX_MEMBERS 100000
+#define LSPH_PATH_LEN 1024
+
+/* The inputs a study can vary (the names of the [input.NAME] tables). */
+enum lsph_param {
+  LSPH_PARAM_FRICTION_ANGLE, /* degrees, lsph-seed --friction-angle */
+  LSPH_PARAM_COHESION,       /* Pa, --cohesion */
+  LSPH_PARAM_VISCOSITY,      /* Pa s, --viscosity */
+  LSPH_PARAM_DENSITY,        /* kg/m^3, --density */
+  LSPH_PARAM_THICKNESS,      /* m, --thickness (and dem2bnd --reach-thickness) */
+  LSPH_PARAM_RELEASE,        /* a release polygon file (choice only) */
+  LSPH_NPARAMS
+};
+const char *lsph_param_name(int param);
+
+typedef struct lsph_ensemble_input {
+  int param;  /* enum lsph_param */
+  int dist;   /* enum lsph_dist */
+  /* uniform: a = min, b = max; normal: a = mean, b = sd; log-normal: a = mu,
+     b = sigma of ln X. Normal and log-normal are truncated to [lo, hi]
+     (+-inf when not given). */
+  double a, b, lo, hi;
+  int nchoices; /* choice */
+  double choice_value[LSPH_ENSEMBLE_MAX_CHOICES];
+  char choice_text[LSPH_ENSEMBLE_MAX_CHOICES][LSPH_PATH_LEN]; /* release: absolute paths */
+  double weight[LSPH_ENSEMBLE_MAX_CHOICES];                    /* normalised */
+} lsph_ensemble_input;
+
+typedef struct lsph_study {
+  char path[LSPH_PATH_LEN];
+  long members;
+  uint64_t seed;
+  /* [scene]: paths made absolute against the study file's folder */
+  char dem[LSPH_PATH_LEN], release[LSPH_PATH_LEN], material[LSPH_PATH_LEN];
+  char crs[256];
+  double spacing, thickness;
+  int reach; /* dem2bnd --reach RELEASE --reach-thickness THICKNESS */
+  char dem2bnd_options[512], seed_options[512], run_options[512];
+  int threads;
+  /* the base material's values (the inputs override theirs) */
+  double density, viscosity, cohesion, friction_angle;
+  /* [products] */
+  double reach_depth;
+  int ndepth, nspeed, npressure;
+  double depth[LSPH_ENSEMBLE_MAX_THRESHOLDS], speed[LSPH_ENSEMBLE_MAX_THRESHOLDS],
+      pressure[LSPH_ENSEMBLE_MAX_THRESHOLDS];
+  /* [slurm] */
+  char slurm_time[32], slurm_mem[32], slurm_partition[64], slurm_account[64];
+  int slurm_cpus;
+  int check_files; /* set by the reader: 1 when files were checked */
+  int ninputs;
+  lsph_ensemble_input input[LSPH_ENSEMBLE_MAX_INPUTS];
+} lsph_study;
+
+/* Read and check a study file. Each mistake is one message naming the file
+ * and the key (an unknown table or key, an empty range, members <= 0, a
+ * distribution without its parameters, a missing file). */
+int lsph_study_read(const char *path, lsph_study *s, lsph_error *e);
+/* The same without looking at the files it names (nor reading the
+ * material): for a study folder's copy, whose relative paths no longer
+ * point anywhere. */
+int lsph_study_read_unchecked(const char *path, lsph_study *s, lsph_error *e);
+
+/* A deterministic random stream (xoshiro256**, seeded by splitmix64). */
+typedef struct lsph_rng {
+  uint64_t s[4];
+} lsph_rng;
+void lsph_rng_seed(lsph_rng *r, uint64_t seed);
+uint64_t lsph_rng_next(lsph_rng *r);
+double lsph_rng_uniform(lsph_rng *r); /* [0, 1), 53 bits */
+
+/* A Latin hypercube of n points in k dimensions: u[i*k + j] in (0, 1), and
+ * for each j the strata floor(u * n) over i are 0..n-1, each once. The
+ * draws follow the seed alone: the same seed gives the same design. */
+int lsph_lhs(size_t n, int k, uint64_t seed, double *u, lsph_error *e);
+
+/* The standard normal quantile (Acklam's rational approximation refined by
+ * one Halley step on erfc: relative error near 1e-15). */
+double lsph_normal_quantile(double p);
+
+/* Input j's value at u in (0, 1): the inverse CDF (the choice index for a
+ * choice, as a double). */
+double lsph_ensemble_value(const lsph_ensemble_input *in, double u);
+
+/* Options of `sample`. */
+typedef struct lsph_sample_options {
+  const char *study;   /* the study file */
+  const char *dir;     /* the study folder */
+  const char *programs; /* folder of the lsph-* programs ("" for PATH), ends in '/' */
+  int overwrite;       /* replace a folder made from another study file */
+} lsph_sample_options;
+
+/* Draw the design and write DIR/study.toml (a copy), DIR/samples.csv,
+ * DIR/Makefile and DIR/slurm.sh (all atomically). A folder already holding
+ * another study's samples is refused unless overwrite (then its members/
+ * is removed); the same study file keeps the members already run. */
+int lsph_ensemble_sample(const lsph_sample_options *o, const lsph_log *lg, lsph_error *e);
+
+/* Options of `products`. */
+typedef struct lsph_products_options {
+  const char *dir;   /* the study folder */
+  const char *out;   /* NULL: DIR/products */
+} lsph_products_options;
+
+typedef struct lsph_products_result {
+  long members, ok, failed;
+  char failed_list[4096]; /* "003 (run: exit 1), 007 (not run)" */
+} lsph_products_result;
+
+/* Read every member's rasters and figures and write the products (docs/
+ * ensembles.md). Failed and missing members are counted, named in the result,
+ * in members.csv and in every raster's metadata; probabilities are over the
+ * members that finished. Fails when none did. */
+int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result *r,
+                           const lsph_log *lg, lsph_error *e);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
