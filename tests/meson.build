@@ -73,6 +73,7 @@ cli_tests = {
   'cli_case_flume': 'cli/case_flume.sh',
   'stability_quick': 'cli/stability_quick.sh',
   'validation_quick': 'cli/validation_quick.sh',
+  'cli_ensemble': 'cli/ensemble.sh',
 }
 foreach name, script : cli_tests
   test(name, bash, args: [files(script)], env: test_env, suite: 'cli',

@@ -227,7 +227,7 @@ int lsph_ensemble_sample(const lsph_sample_options *o, const lsph_log *lg, lsph_
   tprintf(&mk,
           "\n\n.PHONY: all $(MEMBERS:%%=member-%%)\n.DELETE_ON_ERROR:\n.SECONDARY:\n"
           "all: $(MEMBERS:%%=members/%%/done)\n"
-          "member-%%: members/%%/done ;\n\n"
+          "$(MEMBERS:%%=member-%%): member-%%: members/%%/done ;\n\n"
           "# each member's values: samples.csv's row (release, thickness, material)\n");
   for (size_t i = 0; i < n; i++) {
     double v[LSPH_NPARAMS] = {s.friction_angle, s.cohesion, s.viscosity, s.density,

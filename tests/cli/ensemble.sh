@@ -1,0 +1,260 @@
+#!/bin/bash
+# lsph-ensemble (docs/ensembles.md) on a small synthetic slope: a 4-member
+# study (friction angle, cohesion, a choice of two release polygons)
+# sampled, run with make -j2, and its products checked against the members'
+# own rasters and figures recomputed here in Python (GDAL, numpy); reruns
+# redo only missing or failed members; a failed member is counted and named;
+# the Slurm script's task runs the same member to the same bits; bad study
+# files get one line naming the file and the key.
+set -u
+B=${LSPH_BUILD:?}/tools
+S=${LSPH_SOURCE:?}
+. "$S/tests/cli/common.sh"
+cd "$T" || exit 1
+export OMP_NUM_THREADS=1
+E=$B/lsph-ensemble
+PY=/usr/bin/python3
+
+# a 30 degree slope ending in a flat (tests/cli/pipeline.sh's), 2 m cells
+$PY - <<'PYEOF' || { echo "FAIL: synthetic DEM"; exit 1; }
+import sys, os, numpy as np
+sys.path.insert(0, os.path.join(os.environ["LSPH_SOURCE"], "tests/cli"))
+from synthetic_dem import write_geotiff
+x = (np.arange(60) + 0.5) * 2.0
+z = np.where(x < 70, (70 - x) * 0.57735, 0) + 100
+write_geotiff("slope.tif", np.tile(z, (30, 1)), 600000, 5000060, 2.0, 32633)
+PYEOF
+for n in a b; do
+  x0=$([ $n = a ] && echo 600014 || echo 600024); x1=$((x0 + 16))
+  cat > src_$n.geojson <<GJ
+{ "type": "FeatureCollection",
+  "crs": { "type": "name", "properties": { "name": "urn:ogc:def:crs:EPSG::32633" } },
+  "features": [ { "type": "Feature", "properties": {},
+    "geometry": { "type": "Polygon", "coordinates": [[ [$x0, 5000022], [$x1, 5000022],
+      [$x1, 5000038], [$x0, 5000038], [$x0, 5000022] ]] } } ] }
+GJ
+done
+cp "$S/data/materials/shuicheng.toml" material.toml
+# 128 particles a member (16 m x 16 m x 4 m at 2 m), 1 s of flow
+cat > study.toml <<'EOF2'
+[study]
+members = 4
+seed = 7
+
+[scene]
+dem = "slope.tif"
+spacing = 2
+thickness = 4
+material = "material.toml"
+run_options = "--time 1"
+
+[products]
+depth = [0.5, 2]
+speed = 1
+pressure = [1e4]
+
+[input.friction_angle]
+distribution = "uniform"
+min = 10
+max = 30
+
+[input.cohesion]
+distribution = "lognormal"
+mu = 7
+sigma = 0.5
+
+[input.release]
+distribution = "choice"
+values = ["src_a.geojson", "src_b.geojson"]
+EOF2
+
+# ---- sample ---------------------------------------------------------------
+check "sample writes the table, the Makefile and the Slurm script" \
+  '"$E" sample study.toml -o st -q && [ -f st/samples.csv ] && [ -f st/Makefile ] && [ -x st/slurm.sh ]'
+check "samples.csv: a header and 4 members 000..003" \
+  '[ "$(cut -d, -f1 st/samples.csv | tr "\n" " ")" = "member 000 001 002 003 " ] &&
+   [ "$(head -1 st/samples.csv)" = "member,friction_angle,cohesion,release" ]'
+cp st/samples.csv samples.first
+check "sampling the same study again gives the same table" \
+  '"$E" sample study.toml -o st -q && cmp -s st/samples.csv samples.first'
+# the strata of a 4-member hypercube: each quarter of [10, 30] once; two
+# of each release
+check "friction angles: one per quarter of [10, 30]" \
+  '[ "$(awk -F, "NR > 1 { print int((\$2 - 10) / 5) }" st/samples.csv | sort | tr -d "\n")" = 0123 ]'
+check "releases: src_a twice, src_b twice" \
+  '[ "$(grep -c src_a.geojson st/samples.csv)" = 2 ] && [ "$(grep -c src_b.geojson st/samples.csv)" = 2 ]'
+check "slurm.sh: a 4-task array with its resources" \
+  'grep -q "^#SBATCH --array=0-3$" st/slurm.sh && grep -q "^#SBATCH --cpus-per-task=1$" st/slurm.sh &&
+   grep -q "^#SBATCH --time=" st/slurm.sh && grep -q "^#SBATCH --mem=" st/slurm.sh'
+
+# ---- make -j2 -------------------------------------------------------------
+make -C st -j2 > make1.out 2>&1
+rc=$?
+check "make -j2 runs the 4 members (exit 0)" \
+  '[ $rc -eq 0 ] && [ "$(grep -c ": done$" make1.out)" = 4 ] && ls st/members/00[0-3]/done > /dev/null'
+make -C st -j2 > make2.out 2>&1
+check "a rerun with every member done runs nothing" '! grep -q ": done$" make2.out'
+rm -f st/members/002/done st/members/002/run.h5
+make -C st -j2 > make3.out 2>&1
+check "a rerun redoes only the missing member (002)" \
+  '[ "$(grep ": done$" make3.out)" = "member 002: done" ]'
+
+# ---- products, against the members' own rasters ---------------------------
+"$E" products st -q 2> products.err
+rc=$?
+check "products (exit 0)" '[ $rc -eq 0 ] && [ ! -s products.err ]'
+cat > verify.py <<'PYEOF'
+"""Recompute the products of a study folder from its members' rasters and
+summaries: probabilities (members above the threshold / members that
+finished, NaN counting as not reached) bit for bit in Float32, percentiles
+(numpy's linear), Spearman's rho (ranks with ties averaged)."""
+import csv, os, sys
+import numpy as np
+from osgeo import gdal, osr
+gdal.UseExceptions()
+d, nfailed = sys.argv[1], int(sys.argv[2])
+rows = list(csv.DictReader(open(os.path.join(d, "samples.csv"))))
+ok = [r["member"] for r in rows if os.path.exists(os.path.join(d, "members", r["member"], "done"))]
+assert len(rows) - len(ok) == nfailed, (len(rows), ok)
+def raster(m, q):
+    ds = gdal.Open(os.path.join(d, "members", m, "rasters", q + ".tif"))
+    a = ds.GetRasterBand(1).ReadAsArray().astype(np.float64)
+    a[a == ds.GetRasterBand(1).GetNoDataValue()] = np.nan
+    return a, ds.GetGeoTransform()
+cases = [("reach", "max_depth", 0.0), ("depth_gt_0.5", "max_depth", 0.5),
+         ("depth_gt_2", "max_depth", 2.0), ("speed_gt_1", "max_speed", 1.0),
+         ("pressure_gt_10000", "max_pressure", 1e4)]
+for name, q, thr in cases:
+    count = None
+    for m in ok:
+        a, gt = raster(m, q)
+        c = np.where(np.isnan(a), 0, (a > thr).astype(np.float64))
+        count = c if count is None else count + c
+    want = (count / len(ok)).astype(np.float32)
+    ds = gdal.Open(os.path.join(d, "products", "probability_%s.tif" % name))
+    got = ds.GetRasterBand(1).ReadAsArray()
+    assert ds.GetGeoTransform() == gt, (name, ds.GetGeoTransform(), gt)
+    srs = osr.SpatialReference(wkt=ds.GetProjection())
+    assert srs.GetAuthorityCode(None) == "32633", srs.GetAuthorityCode(None)
+    assert np.array_equal(got, want), (name, np.abs(got - want).max())
+    md = ds.GetMetadata()
+    assert md["LSPH_MEMBERS_OK"] == str(len(ok)) and md["LSPH_MEMBERS_FAILED"] == str(nfailed), md
+    assert 0 < want.max() <= 1 or name != "reach", (name, want.max())
+    print("probability_%s: %d cells, max %.3f, equal" % (name, got.size, got.max()))
+figs = ["runout_m", "h_over_l", "deposit_area_m2", "deposit_volume_m3"]
+val = {}
+for m in ok:
+    kv = dict(l.split("\t")[:2] for l in open(os.path.join(d, "members", m, "summary.tsv")) if "\t" in l)
+    val[m] = [float(kv[f]) for f in figs]
+dist = {r["figure"]: r for r in csv.DictReader(open(os.path.join(d, "products", "distributions.csv")))}
+for j, f in enumerate(figs):
+    x = np.array([val[m][j] for m in ok])
+    r = dist[f]
+    assert int(r["members_ok"]) == len(ok) and int(r["members_failed"]) == nfailed, r
+    for p in (5, 10, 25, 50, 75, 90, 95):
+        assert abs(float(r["p%02d" % p]) - np.percentile(x, p)) <= 1e-12 * abs(np.percentile(x, p)), (f, p)
+    assert abs(float(r["mean"]) - x.mean()) <= 1e-12 * abs(x.mean()), f
+def rank(v):
+    v = np.asarray(v, float); r = np.empty(len(v))
+    for i, a in enumerate(v): r[i] = (v < a).sum() + ((v == a).sum() + 1) / 2
+    return r
+code = {"src_a.geojson": 0, "src_b.geojson": 1}
+sens = {(r["input"], r["figure"]): float(r["spearman_rho"])
+        for r in csv.DictReader(open(os.path.join(d, "products", "sensitivity.csv")))}
+for inp in ("friction_angle", "cohesion", "release"):
+    xs = [code[os.path.basename(r[inp])] if inp == "release" else float(r[inp]) for r in rows if r["member"] in ok]
+    for j, f in enumerate(figs):
+        y = [val[m][j] for m in ok]
+        rx, ry = rank(xs), rank(y)
+        want = np.corrcoef(rx, ry)[0, 1] if rx.std() > 0 and ry.std() > 0 else float("nan")
+        got = sens[(inp, f)]
+        assert (np.isnan(want) and np.isnan(got)) or abs(got - want) < 1e-12, (inp, f, got, want)
+members = list(csv.DictReader(open(os.path.join(d, "products", "members.csv"))))
+assert [m["member"] for m in members if m["status"] == "failed"] == [r["member"] for r in rows if r["member"] not in ok]
+print("distributions, sensitivity, members: equal")
+PYEOF
+$PY verify.py st 0 > verify1.out 2>&1
+rc=$?
+check "products equal the members' rasters and figures recomputed in Python ($(tr '\n' ';' < verify1.out | head -c 300))" '[ $rc -eq 0 ]'
+mkdir keep && cp st/products/probability_*.tif keep/
+
+# ---- a failed member ------------------------------------------------------
+rm -f st/members/003/done st/members/003/run.h5
+make -C st member-003 LSPH=/nonexistent/ > fail.out 2>&1
+rc=$?
+check "a member whose run fails says so in members/003/failed" \
+  '[ $rc -ne 0 ] && [ "$(cat st/members/003/failed)" = "run: exit 127" ] && [ ! -e st/members/003/run.h5 ]'
+"$E" products st 2> products.err > /dev/null
+rc=$?
+check "products with a failed member: exit 0, it is named on stderr" \
+  '[ $rc -eq 0 ] && grep -q "^ensemble: 1 of 4 members did not finish: 003 (run: exit 127)$" products.err'
+$PY verify.py st 1 > verify2.out 2>&1
+rc=$?
+check "probabilities over the 3 members that finished, failed count in the metadata and CSVs ($(tail -1 verify2.out))" '[ $rc -eq 0 ]'
+check "the failed member is named in the rasters' metadata" \
+  'gdalinfo st/products/probability_reach.tif | grep -q "LSPH_FAILED=003 (run: exit 127)"'
+make -C st -j2 > make4.out 2>&1
+check "a rerun redoes the failed member only" '[ "$(grep ": done$" make4.out)" = "member 003: done" ] && [ ! -e st/members/003/failed ]'
+
+same_rasters() { # every probability raster of $1 equals $2's, byte for byte
+  local f n=0
+  for f in "$1"/probability_*.tif; do cmp -s "$f" "$2/${f##*/}" || return 1; n=$((n + 1)); done
+  [ "$n" -eq 5 ]
+}
+# ---- the Slurm script's tasks, one after the other, give the same bits ----
+cp study.toml study2.toml
+"$E" sample study2.toml -o st2 -q
+for i in 0 1 2 3; do SLURM_ARRAY_TASK_ID=$i bash st2/slurm.sh > /dev/null 2>&1; done
+"$E" products st2 -q
+check "slurm.sh's tasks run the members; the rasters equal make -j2's bit for bit" \
+  'same_rasters keep st2/products'
+
+# ---- bad study files: one line naming the file and the key ----------------
+bad() { # description, expected text, then the study file's text on stdin
+  cat > bad.toml
+  "$E" sample bad.toml -o badst 2> bad.err
+  local rc=$?
+  pat="^ensemble: bad.toml: .*$2"
+  check "$1: exit 1, one line: $(head -1 bad.err)" \
+    "[ $rc -eq 1 ] && [ \$(wc -l < bad.err) -eq 1 ] && grep -q \"\$pat\" bad.err && [ ! -e badst/samples.csv ]"
+}
+base='[study]
+members = 4
+[scene]
+dem = "slope.tif"
+spacing = 2
+thickness = 4
+release = "src_a.geojson"
+material = "material.toml"'
+printf '%s\n[input.frction_angle]\ndistribution = "uniform"\nmin = 1\nmax = 2\n' "$base" |
+  bad "an unknown parameter" "line 9: \[input.frction_angle\]: unknown parameter 'frction_angle'"
+printf '%s\n[input.cohesion]\ndistribution = "uniform"\nmin = 5\nmax = 5\n' "$base" |
+  bad "an empty range" "\[input.cohesion\]: empty range: min 5 >= max 5"
+printf '%s\n' "$base" | sed 's/members = 4/members = 0/' |
+  bad "members = 0" "line 2: \[study\] members: 0 must be a whole number"
+printf '%s\n' "$base" | sed 's/members = 4/members = -3/' |
+  bad "members < 0" "\[study\] members: -3 must be"
+printf '%s\n[input.cohesion]\ndistribution = "normal"\nmean = 1000\n' "$base" |
+  bad "a normal distribution without its sd" "\[input.cohesion\]: a normal distribution needs 'sd'"
+printf '%s\n[input.viscosity]\ndistribution = "lognormal"\nsigma = 1\n' "$base" |
+  bad "a lognormal without mu" "\[input.viscosity\]: a lognormal distribution needs 'mu'"
+printf '%s\n[input.release]\ndistribution = "choice"\n' "$base" |
+  bad "a choice without values" "\[input.release\]: a choice distribution needs 'values'"
+printf '%s\nspacng = 2\n' "$base" |
+  bad "an unknown key" "line 9: \[scene\]: unknown key 'spacng'"
+printf '%s\n' "$base" | sed 's/slope.tif/nothere.tif/' |
+  bad "a missing DEM" "\[scene\] dem: .*nothere.tif: No such file"
+
+# ---- a folder of another study ----------------------------------------------
+sed 's/seed = 7/seed = 8/' study.toml > other.toml
+"$E" sample other.toml -o st 2> other.err
+rc=$?
+check "a folder holding another study's members is refused: $(cat other.err)" \
+  '[ $rc -eq 2 ] && [ $(wc -l < other.err) -eq 1 ] && grep -q "^ensemble: st: holds the members of another study file" other.err &&
+   cmp -s st/samples.csv samples.first && [ -f st/members/000/done ]'
+"$E" sample other.toml -o st --overwrite -q 2> /dev/null
+rc=$?
+check "--overwrite replaces them" \
+  '[ $rc -eq 0 ] && ! cmp -s st/samples.csv samples.first && [ ! -e st/members ] && cmp -s st/study.toml other.toml'
+
+exit $fail
