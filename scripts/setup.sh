@@ -3,7 +3,8 @@
 # needs (when missing; as root or through sudo), configure meson in ./build
 # and build. Every other script calls this first; it is quick when all is done.
 #
-#   scripts/setup.sh            (LSPH_BUILD=DIR to build elsewhere)
+#   scripts/setup.sh            (LSPH_BUILD=DIR to build elsewhere;
+#                                LSPH_SETUP_SLURM=1 adds Slurm and munge)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${LSPH_BUILD:-build}
@@ -18,6 +19,11 @@ packages=(
   gnuplot-nox                                        # post's plots
   python3-numpy python3-h5py python3-gdal time       # validation, benchmark scripts, tests
 )
+# a single-node Slurm for tests/cli/ensemble_slurm.sh (scripts/slurm-test.sh):
+# only when asked, not for everyone
+if [ "${LSPH_SETUP_SLURM:-0}" = 1 ]; then
+  packages+=(slurmctld slurmd slurm-client munge)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
