@@ -28,7 +28,7 @@ import sys
 
 DIRS = ["libcore", "tools", "tests/unit", "tests/fuzz"]
 EXTS = (".c", ".h", ".cpp")
-WINGS = ["top", "io", "terrain", "source", "sph", "report"]
+WINGS = ["top", "io", "terrain", "source", "sph", "report", "ensemble"]
 # Inline-only public headers: who they belong to by what they hold.
 OWNER_HEADER_ONLY = {"hydrostatic.h": "source"}
 
