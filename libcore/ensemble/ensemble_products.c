@@ -212,147 +212,122 @@ static int set_metadata(const char *path, const char *const *kv, lsph_error *e) 
   return st;
 }
 
-int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result *res,
-                           const lsph_log *lg, lsph_error *e) {
-  memset(res, 0, sizeof *res);
-  char p[LSPH_PATH_LEN + 256], out[LSPH_PATH_LEN + 32], tmpdir[LSPH_PATH_LEN + 48];
-  snprintf(p, sizeof p, "%s/study.toml", o->dir);
+/* What the products are made from. */
+typedef struct ensemble {
+  const char *dir;
   lsph_study s;
-  int st = lsph_study_read_unchecked(p, &s, e);
-  if (st) return st;
-  table t = {0};
-  member *m = NULL;
-  lsph_grid *depth = NULL, *speed = NULL, *press = NULL;
-  double *cnt = NULL, *xv = NULL;
-  size_t *idx = NULL;
-  FILE *fp = NULL;
-  int made_tmp = 0;
-  if ((st = read_samples(o->dir, &s, &t, e))) goto done;
-  long n = s.members;
-  int w = lsph_member_width(n);
-  m = calloc((size_t)n, sizeof *m);
-  depth = calloc((size_t)n, sizeof *depth);
-  speed = calloc((size_t)n, sizeof *speed);
-  press = calloc((size_t)n, sizeof *press);
-  xv = malloc(5 * (size_t)n * sizeof *xv);
-  idx = malloc((size_t)n * sizeof *idx);
-  if (!m || !depth || !speed || !press || !xv || !idx) {
-    st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", o->dir);
-    goto done;
-  }
-  res->members = n;
+  table t;
+  long n;
+  int w;
+  member *m;
+  lsph_grid *q[NQ]; /* per member: max_depth, max_speed, max_pressure */
+  long *off;        /* per member: its column and row offsets in the union */
+  lsph_grid u;      /* the union grid */
+  lsph_products_result *res;
+} ensemble;
+
+/* Every member's status, figures and (when it finished) rasters. */
+static int read_members(ensemble *x, lsph_error *e) {
+  char p[LSPH_PATH_LEN + 256];
   size_t flen = 0;
-  for (long i = 0; i < n; i++) {
-    read_member(o->dir, w, i, &m[i]);
-    if (m[i].ok) {
-      lsph_grid *g[NQ] = {&depth[i], &speed[i], &press[i]};
+  lsph_products_result *res = x->res;
+  for (long i = 0; i < x->n; i++) {
+    member *m = &x->m[i];
+    read_member(x->dir, x->w, i, m);
+    if (m->ok) {
       for (int q = 0; q < NQ; q++) {
-        snprintf(p, sizeof p, "%s/members/%0*ld/rasters/%s.tif", o->dir, w, i, q_name[q]);
-        if ((st = lsph_grid_read(p, g[q], e))) goto done;
-        if (g[q]->gt[2] != 0 || g[q]->gt[4] != 0 || g[q]->nx != g[0]->nx ||
-            g[q]->ny != g[0]->ny || memcmp(g[q]->gt, g[0]->gt, sizeof g[0]->gt)) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: not on the grid of max_depth.tif (or rotated)", p);
-          goto done;
-        }
+        lsph_grid *g = &x->q[q][i], *g0 = &x->q[0][i];
+        snprintf(p, sizeof p, "%s/members/%0*ld/rasters/%s.tif", x->dir, x->w, i, q_name[q]);
+        int st = lsph_grid_read(p, g, e);
+        if (st) return st;
+        if (g->gt[2] != 0 || g->gt[4] != 0 || g->nx != g0->nx || g->ny != g0->ny ||
+            memcmp(g->gt, g0->gt, sizeof g0->gt))
+          return lsph_fail(e, LSPH_EDATA, "%s: not on the grid of max_depth.tif (or rotated)", p);
       }
       res->ok++;
-    } else {
-      res->failed++;
-      char one[320];
-      snprintf(one, sizeof one, "%s%0*ld (%s)", flen ? ", " : "", w, i, m[i].reason);
-      if (flen + strlen(one) < sizeof res->failed_list - 4) {
-        memcpy(res->failed_list + flen, one, strlen(one) + 1);
-        flen += strlen(one);
-      } else if (!strstr(res->failed_list, "...")) {
-        strcat(res->failed_list, ", ...");
-      }
+      continue;
+    }
+    res->failed++;
+    char one[320];
+    snprintf(one, sizeof one, "%s%0*ld (%s)", flen ? ", " : "", x->w, i, m->reason);
+    if (flen + strlen(one) < sizeof res->failed_list - 8) {
+      memcpy(res->failed_list + flen, one, strlen(one) + 1);
+      flen += strlen(one);
+    } else if (!strstr(res->failed_list, "...")) {
+      strcat(res->failed_list, ", ...");
     }
   }
   if (!flen) snprintf(res->failed_list, sizeof res->failed_list, "none");
-  if (!res->ok) {
-    st = lsph_fail(e, LSPH_EDATA, "%s: none of the %ld members finished (%s)", o->dir, n,
-                   res->failed_list);
-    goto done;
-  }
-  /* the union of the members' grids: same cells, offsets whole cells */
+  if (!res->ok)
+    return lsph_fail(e, LSPH_EDATA, "%s: none of the %ld members finished (%s)", x->dir, x->n,
+                     res->failed_list);
+  return LSPH_OK;
+}
+
+/* The union of the finished members' grids: the same cells, offsets in
+ * whole cells. */
+static int union_grid(ensemble *x, lsph_error *e) {
   const lsph_grid *g0 = NULL;
-  for (long i = 0; i < n && !g0; i++)
-    if (m[i].ok) g0 = &depth[i];
+  for (long i = 0; i < x->n && !g0; i++)
+    if (x->m[i].ok) g0 = &x->q[0][i];
   double dx = g0->gt[1], dy = g0->gt[5];
   long c0 = 0, r0 = 0, c1 = g0->nx, r1 = g0->ny;
-  long *off = malloc(2 * (size_t)n * sizeof *off);
-  if (!off) {
-    st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", o->dir);
-    goto done;
-  }
-  for (long i = 0; i < n; i++) {
-    if (!m[i].ok) continue;
-    const lsph_grid *g = &depth[i];
+  for (long i = 0; i < x->n; i++) {
+    if (!x->m[i].ok) continue;
+    const lsph_grid *g = &x->q[0][i];
     double fc = (g->gt[0] - g0->gt[0]) / dx, fr = (g->gt[3] - g0->gt[3]) / dy;
     if (g->gt[1] != dx || g->gt[5] != dy || fabs(fc - round(fc)) > 1e-6 ||
-        fabs(fr - round(fr)) > 1e-6) {
-      free(off);
-      st = lsph_fail(e, LSPH_EDATA, "%s/members/%0*ld/rasters/max_depth.tif: its cells are not "
-                     "those of the other members (another spacing or alignment)", o->dir, w, i);
-      goto done;
-    }
-    off[2 * i] = lround(fc);
-    off[2 * i + 1] = lround(fr);
-    if (off[2 * i] < c0) c0 = off[2 * i];
-    if (off[2 * i + 1] < r0) r0 = off[2 * i + 1];
-    if (off[2 * i] + g->nx > c1) c1 = off[2 * i] + g->nx;
-    if (off[2 * i + 1] + g->ny > r1) r1 = off[2 * i + 1] + g->ny;
+        fabs(fr - round(fr)) > 1e-6)
+      return lsph_fail(e, LSPH_EDATA, "%s/members/%0*ld/rasters/max_depth.tif: its cells are not "
+                       "those of the other members (another spacing or alignment)", x->dir, x->w, i);
+    long *o = &x->off[2 * i];
+    o[0] = lround(fc);
+    o[1] = lround(fr);
+    if (o[0] < c0) c0 = o[0];
+    if (o[1] < r0) r0 = o[1];
+    if (o[0] + g->nx > c1) c1 = o[0] + g->nx;
+    if (o[1] + g->ny > r1) r1 = o[1] + g->ny;
   }
-  lsph_grid u = {0};
-  if (lsph_grid_alloc(&u, (int)(c1 - c0), (int)(r1 - r0))) {
-    free(off);
-    st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", o->dir);
-    goto done;
-  }
-  memcpy(u.gt, g0->gt, sizeof u.gt);
-  u.gt[0] += (double)c0 * dx;
-  u.gt[3] += (double)r0 * dy;
-  u.crs_wkt = strdup(g0->crs_wkt ? g0->crs_wkt : "");
-  size_t nc = (size_t)u.nx * (size_t)u.ny;
-  cnt = malloc(2 * nc * sizeof *cnt); /* counts, and 1 where a member covers */
+  for (long i = 0; i < x->n; i++) x->off[2 * i] -= c0, x->off[2 * i + 1] -= r0;
+  if (lsph_grid_alloc(&x->u, (int)(c1 - c0), (int)(r1 - r0)))
+    return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", x->dir);
+  memcpy(x->u.gt, g0->gt, sizeof x->u.gt);
+  x->u.gt[0] += (double)c0 * dx;
+  x->u.gt[3] += (double)r0 * dy;
+  x->u.crs_wkt = strdup(g0->crs_wkt ? g0->crs_wkt : "");
+  return x->u.crs_wkt ? LSPH_OK : lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", x->dir);
+}
 
-  /* the products folder: built as a temporary, renamed when complete */
-  snprintf(out, sizeof out, "%s", o->out ? o->out : "");
-  if (!o->out) snprintf(out, sizeof out, "%s/products", o->dir);
-  snprintf(tmpdir, sizeof tmpdir, "%s.tmp", out);
-  nftw(tmpdir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
-  if (!cnt || !u.crs_wkt) {
-    st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", o->dir);
-  } else if (mkdir(tmpdir, 0777)) {
-    st = lsph_fail(e, LSPH_EIO, "%s: %s", tmpdir, strerror(errno));
-  } else {
-    made_tmp = 1;
-  }
-  char sm[32], sok[32], sfail[32];
-  snprintf(sm, sizeof sm, "%ld", res->members);
-  snprintf(sok, sizeof sok, "%ld", res->ok);
-  snprintf(sfail, sizeof sfail, "%ld", res->failed);
-  /* one raster per (quantity, threshold); the reach is depth > reach_depth */
-  int nr = 1 + s.ndepth + s.nspeed + s.npressure;
+/* One probability raster per (quantity, threshold), the reach first. */
+static int write_rasters(ensemble *x, const char *tmpdir, lsph_error *e) {
+  const lsph_study *s = &x->s;
+  lsph_grid *u = &x->u;
+  size_t nc = (size_t)u->nx * (size_t)u->ny;
+  double *cnt = malloc(2 * nc * sizeof *cnt); /* counts, and 1 where a member covers */
+  if (!cnt) return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", x->dir);
+  char sm[32], sok[32], sfail[32], p[LSPH_PATH_LEN + 256];
+  snprintf(sm, sizeof sm, "%ld", x->res->members);
+  snprintf(sok, sizeof sok, "%ld", x->res->ok);
+  snprintf(sfail, sizeof sfail, "%ld", x->res->failed);
+  int st = LSPH_OK, nr = 1 + s->ndepth + s->nspeed + s->npressure;
   for (int k = 0; !st && k < nr; k++) {
-    int q = k == 0 || k <= s.ndepth ? 0 : k <= s.ndepth + s.nspeed ? 1 : 2;
-    double thr = k == 0 ? s.reach_depth
-                 : q == 0 ? s.depth[k - 1]
-                 : q == 1 ? s.speed[k - 1 - s.ndepth]
-                          : s.pressure[k - 1 - s.ndepth - s.nspeed];
+    int q = k == 0 || k <= s->ndepth ? 0 : k <= s->ndepth + s->nspeed ? 1 : 2;
+    double thr = k == 0 ? s->reach_depth
+                 : q == 0 ? s->depth[k - 1]
+                 : q == 1 ? s->speed[k - 1 - s->ndepth]
+                          : s->pressure[k - 1 - s->ndepth - s->nspeed];
     memset(cnt, 0, 2 * nc * sizeof *cnt);
-    for (long i = 0; i < n; i++) {
-      if (!m[i].ok) continue;
-      const lsph_grid *g = q == 0 ? &depth[i] : q == 1 ? &speed[i] : &press[i];
+    for (long i = 0; i < x->n; i++) {
+      if (!x->m[i].ok) continue;
+      const lsph_grid *g = &x->q[q][i];
       for (int r = 0; r < g->ny; r++)
         for (int c = 0; c < g->nx; c++) {
-          size_t at = (size_t)(r + off[2 * i + 1] - r0) * (size_t)u.nx +
-                      (size_t)(c + off[2 * i] - c0);
+          size_t at = (size_t)(r + x->off[2 * i + 1]) * (size_t)u->nx + (size_t)(c + x->off[2 * i]);
           cnt[nc + at] = 1;
           if (lsph_grid_at(g, c, r) > thr) cnt[at] += 1; /* NaN: not reached */
         }
     }
-    for (size_t a = 0; a < nc; a++) u.z[a] = cnt[nc + a] ? cnt[a] / (double)res->ok : NAN;
+    for (size_t a = 0; a < nc; a++) u->z[a] = cnt[nc + a] ? cnt[a] / (double)x->res->ok : NAN;
     char name[96], desc[160], sthr[32];
     snprintf(sthr, sizeof sthr, "%g", thr);
     if (k == 0) snprintf(name, sizeof name, "probability_reach.tif");
@@ -360,106 +335,152 @@ int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result 
     snprintf(desc, sizeof desc, "probability that %s > %s %s", q_name[q], sthr,
              q == 0 ? "m" : q == 1 ? "m/s" : "Pa");
     snprintf(p, sizeof p, "%s/%s", tmpdir, name);
-    st = lsph_gis_write_geotiff(p, &u, desc, "1", e);
+    st = lsph_gis_write_geotiff(p, u, desc, "1", e);
     const char *kv[] = {"LSPH_QUANTITY", q_name[q], "LSPH_THRESHOLD", sthr,
                         "LSPH_PROBABILITY", "members above the threshold / members that finished",
                         "LSPH_MEMBERS", sm, "LSPH_MEMBERS_OK", sok, "LSPH_MEMBERS_FAILED", sfail,
-                        "LSPH_FAILED", res->failed_list, NULL};
+                        "LSPH_FAILED", x->res->failed_list, NULL};
     if (!st) st = set_metadata(p, kv, e);
   }
-  free(off);
-  lsph_grid_free(&u);
+  free(cnt);
+  return st;
+}
 
-  /* members.csv */
-  if (!st) {
-    snprintf(p, sizeof p, "%s/members.csv", tmpdir);
-    if (!(fp = fopen(p, "w"))) st = lsph_fail(e, LSPH_EIO, "%s: %s", p, strerror(errno));
+static FILE *open_table(const char *tmpdir, const char *name, char *p, size_t len,
+                        lsph_error *e) {
+  snprintf(p, len, "%s/%s", tmpdir, name);
+  FILE *fp = fopen(p, "w");
+  if (!fp) lsph_fail(e, LSPH_EIO, "%s: %s", p, strerror(errno));
+  return fp;
+}
+
+static int close_table(FILE *fp, const char *p, lsph_error *e) {
+  return fclose(fp) ? lsph_fail(e, LSPH_EIO, "%s: write failed", p) : LSPH_OK;
+}
+
+/* members.csv, distributions.csv, sensitivity.csv */
+static int write_tables(const ensemble *x, const char *tmpdir, lsph_error *e) {
+  char p[LSPH_PATH_LEN + 256];
+  const table *t = &x->t;
+  long n = x->n;
+  const member *m = x->m;
+  double *xv = malloc(4 * (size_t)n * sizeof *xv);
+  size_t *idx = malloc((size_t)n * sizeof *idx);
+  if (!xv || !idx) {
+    free(xv);
+    free(idx);
+    return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", x->dir);
   }
-  if (!st) {
-    fprintf(fp, "member,status,reason");
-    for (int j = 0; j < t.ncols; j++) fprintf(fp, ",%s", t.names[j]);
-    for (int f = 0; f < NFIG; f++) fprintf(fp, ",%s", fig_key[f]);
+  int st = LSPH_EIO;
+  FILE *fp = open_table(tmpdir, "members.csv", p, sizeof p, e);
+  if (!fp) goto done;
+  fprintf(fp, "member,status,reason");
+  for (int j = 0; j < t->ncols; j++) fprintf(fp, ",%s", t->names[j]);
+  for (int f = 0; f < NFIG; f++) fprintf(fp, ",%s", fig_key[f]);
+  fprintf(fp, "\n");
+  for (long i = 0; i < n; i++) {
+    fprintf(fp, "%0*ld,%s,%s", x->w, i, m[i].ok ? "ok" : "failed", m[i].ok ? "" : m[i].reason);
+    for (int j = 0; j < t->ncols; j++) fprintf(fp, ",%.17g", t->code[i * t->ncols + j]);
+    for (int f = 0; f < NFIG; f++) fprintf(fp, ",%.17g", m[i].fig[f]);
     fprintf(fp, "\n");
-    for (long i = 0; i < n; i++) {
-      fprintf(fp, "%0*ld,%s,%s", w, i, m[i].ok ? "ok" : "failed", m[i].ok ? "" : m[i].reason);
-      for (int j = 0; j < t.ncols; j++) fprintf(fp, ",%.17g", t.code[i * t.ncols + j]);
-      for (int f = 0; f < NFIG; f++) fprintf(fp, ",%.17g", m[i].fig[f]);
-      fprintf(fp, "\n");
-    }
-    if (fclose(fp)) st = lsph_fail(e, LSPH_EIO, "%s: write failed", p);
-    fp = NULL;
   }
-  /* distributions.csv: over the members that finished, finite values */
+  if ((st = close_table(fp, p, e))) goto done;
+
+  /* over the members that finished, their finite values */
   static const double qs[] = {5, 10, 25, 50, 75, 90, 95};
-  if (!st) {
-    snprintf(p, sizeof p, "%s/distributions.csv", tmpdir);
-    if (!(fp = fopen(p, "w"))) st = lsph_fail(e, LSPH_EIO, "%s: %s", p, strerror(errno));
+  st = LSPH_EIO;
+  if (!(fp = open_table(tmpdir, "distributions.csv", p, sizeof p, e))) goto done;
+  fprintf(fp, "figure,unit,members,members_ok,members_failed,values,mean,min,p05,p10,p25,"
+              "p50,p75,p90,p95,max\n");
+  for (int f = 0; f < NFIG; f++) {
+    size_t k = 0;
+    double sum = 0;
+    for (long i = 0; i < n; i++)
+      if (m[i].ok && isfinite(m[i].fig[f])) sum += xv[k++] = m[i].fig[f];
+    qsort(xv, k, sizeof *xv, cmp_double);
+    fprintf(fp, "%s,%s,%ld,%ld,%ld,%zu", fig_key[f], fig_unit[f], n, x->res->ok,
+            x->res->failed, k);
+    if (k) {
+      fprintf(fp, ",%.17g,%.17g", sum / (double)k, xv[0]);
+      for (int q = 0; q < 7; q++) fprintf(fp, ",%.17g", percentile(xv, k, qs[q]));
+      fprintf(fp, ",%.17g\n", xv[k - 1]);
+    } else {
+      fprintf(fp, ",nan,nan,nan,nan,nan,nan,nan,nan,nan,nan\n");
+    }
   }
-  if (!st) {
-    fprintf(fp, "figure,unit,members,members_ok,members_failed,values,mean,min,p05,p10,p25,"
-                "p50,p75,p90,p95,max\n");
+  if ((st = close_table(fp, p, e))) goto done;
+
+  /* Spearman's rho of each input against each figure */
+  st = LSPH_EIO;
+  if (!(fp = open_table(tmpdir, "sensitivity.csv", p, sizeof p, e))) goto done;
+  fprintf(fp, "input,figure,spearman_rho,members\n");
+  double *a = xv, *b = xv + n, *ra = xv + 2 * n, *rb = xv + 3 * n;
+  for (int j = 0; j < t->ncols; j++)
     for (int f = 0; f < NFIG; f++) {
       size_t k = 0;
-      double sum = 0;
       for (long i = 0; i < n; i++)
-        if (m[i].ok && isfinite(m[i].fig[f])) sum += xv[k++] = m[i].fig[f];
-      qsort(xv, k, sizeof *xv, cmp_double);
-      fprintf(fp, "%s,%s,%ld,%ld,%ld,%zu", fig_key[f], fig_unit[f], n, res->ok, res->failed, k);
-      if (k) {
-        fprintf(fp, ",%.17g,%.17g", sum / (double)k, xv[0]);
-        for (int q = 0; q < 7; q++) fprintf(fp, ",%.17g", percentile(xv, k, qs[q]));
-        fprintf(fp, ",%.17g\n", xv[k - 1]);
-      } else {
-        fprintf(fp, ",nan,nan,nan,nan,nan,nan,nan,nan,nan,nan\n");
-      }
+        if (m[i].ok && isfinite(m[i].fig[f]) && isfinite(t->code[i * t->ncols + j])) {
+          a[k] = t->code[i * t->ncols + j];
+          b[k++] = m[i].fig[f];
+        }
+      fprintf(fp, "%s,%s,%.17g,%zu\n", t->names[j], fig_key[f], spearman(a, b, k, ra, rb, idx),
+              k);
     }
-    if (fclose(fp)) st = lsph_fail(e, LSPH_EIO, "%s: write failed", p);
-    fp = NULL;
-  }
-  /* sensitivity.csv: Spearman's rho of each input against each figure */
-  if (!st) {
-    snprintf(p, sizeof p, "%s/sensitivity.csv", tmpdir);
-    if (!(fp = fopen(p, "w"))) st = lsph_fail(e, LSPH_EIO, "%s: %s", p, strerror(errno));
-  }
-  if (!st) {
-    fprintf(fp, "input,figure,spearman_rho,members\n");
-    double *x = xv, *y = xv + n, *rx = xv + 2 * n, *ry = xv + 3 * n;
-    for (int j = 0; j < t.ncols; j++)
-      for (int f = 0; f < NFIG; f++) {
-        size_t k = 0;
-        for (long i = 0; i < n; i++)
-          if (m[i].ok && isfinite(m[i].fig[f]) && isfinite(t.code[i * t.ncols + j])) {
-            x[k] = t.code[i * t.ncols + j];
-            y[k++] = m[i].fig[f];
-          }
-        fprintf(fp, "%s,%s,%.17g,%zu\n", t.names[j], fig_key[f], spearman(x, y, k, rx, ry, idx),
-                k);
-      }
-    if (fclose(fp)) st = lsph_fail(e, LSPH_EIO, "%s: write failed", p);
-    fp = NULL;
-  }
-  if (!st) {
-    nftw(out, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
-    if (rename(tmpdir, out)) st = lsph_fail(e, LSPH_EIO, "%s: %s", out, strerror(errno));
-    else made_tmp = 0;
-  }
-  if (!st)
-    lsph_logf(lg, LSPH_LOG_INFO, "%ld of %ld members finished; products in %s", res->ok, n, out);
+  st = close_table(fp, p, e);
 done:
-  if (fp) fclose(fp);
-  if (made_tmp) nftw(tmpdir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
-  for (long i = 0; depth && i < n; i++) {
-    lsph_grid_free(&depth[i]);
-    lsph_grid_free(&speed[i]);
-    lsph_grid_free(&press[i]);
-  }
-  free(depth);
-  free(speed);
-  free(press);
-  free(m);
-  free(t.code);
-  free(cnt);
   free(xv);
   free(idx);
+  return st;
+}
+
+int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result *res,
+                           const lsph_log *lg, lsph_error *e) {
+  memset(res, 0, sizeof *res);
+  ensemble x = {.dir = o->dir, .res = res};
+  char p[LSPH_PATH_LEN + 32], out[LSPH_PATH_LEN + 32], tmpdir[LSPH_PATH_LEN + 48];
+  snprintf(p, sizeof p, "%s/study.toml", o->dir);
+  int st = lsph_study_read_unchecked(p, &x.s, e);
+  if (st) return st;
+  int made_tmp = 0;
+  if ((st = read_samples(o->dir, &x.s, &x.t, e))) goto done;
+  x.n = res->members = x.s.members;
+  x.w = lsph_member_width(x.n);
+  x.m = calloc((size_t)x.n, sizeof *x.m);
+  x.off = calloc(2 * (size_t)x.n, sizeof *x.off);
+  for (int q = 0; q < NQ; q++) x.q[q] = calloc((size_t)x.n, sizeof *x.q[q]);
+  if (!x.m || !x.off || !x.q[0] || !x.q[1] || !x.q[2]) {
+    st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", o->dir);
+    goto done;
+  }
+  if ((st = read_members(&x, e)) || (st = union_grid(&x, e))) goto done;
+
+  /* the products folder: built as a temporary, renamed when complete */
+  if (o->out) snprintf(out, sizeof out, "%s", o->out);
+  else snprintf(out, sizeof out, "%s/products", o->dir);
+  snprintf(tmpdir, sizeof tmpdir, "%s.tmp", out);
+  nftw(tmpdir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+  if (mkdir(tmpdir, 0777)) {
+    st = lsph_fail(e, LSPH_EIO, "%s: %s", tmpdir, strerror(errno));
+    goto done;
+  }
+  made_tmp = 1;
+  if ((st = write_rasters(&x, tmpdir, e)) || (st = write_tables(&x, tmpdir, e))) goto done;
+  nftw(out, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+  if (rename(tmpdir, out)) {
+    st = lsph_fail(e, LSPH_EIO, "%s: %s", out, strerror(errno));
+    goto done;
+  }
+  made_tmp = 0;
+  lsph_logf(lg, LSPH_LOG_INFO, "%ld of %ld members finished; products in %s", res->ok, x.n, out);
+done:
+  if (made_tmp) nftw(tmpdir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+  for (int q = 0; q < NQ; q++) {
+    for (long i = 0; x.q[q] && i < x.n; i++) lsph_grid_free(&x.q[q][i]);
+    free(x.q[q]);
+  }
+  lsph_grid_free(&x.u);
+  free(x.m);
+  free(x.off);
+  free(x.t.code);
   return st;
 }
