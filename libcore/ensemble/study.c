@@ -198,6 +198,174 @@ static int check_input(const lsph_study *s, const raw_input *r, lsph_ensemble_in
   return LSPH_OK;
 }
 
+static int study_key(lsph_kv_line *ln, const char *path, const char *base, lsph_study *s,
+                        raw_input *r, long *members, int *have_members, lsph_error *e) {
+  const char *k = ln->key;
+  char tmp[LSPH_PATH_LEN];
+  int st = LSPH_OK;
+
+  if (!strcmp(k, "members")) {
+    double x;
+    if ((st = lsph_kv_number(ln, path, &x, e))) return st;
+    if (!(x >= 1) || x != floor(x) || x > LSPH_ENSEMBLE_MAX_MEMBERS) {
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [study] members: %g must be a whole "
+                     "number from 1 to %d", path, ln->line, x, LSPH_ENSEMBLE_MAX_MEMBERS);
+    }
+    *members = (long)x;
+    *have_members = 1;
+  } else if (!strcmp(k, "seed")) {
+    long v = 0;
+    if ((st = as_count(ln, path, 0, 9007199254740992.0, &v, e))) return st;
+    s->seed = (uint64_t)v;
+  } else if (!strcmp(k, "sampling")) {
+    if ((st = lsph_kv_string(ln, path, 0, tmp, sizeof tmp, e))) return st;
+    if (strcmp(tmp, "lhs")) {
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [study] sampling: unknown '%.40s' (lhs)",
+                     path, ln->line, tmp);
+    }
+  } else {
+    return unknown(ln, path, "members, seed, sampling", e);
+  }
+  return st;
+}
+
+static int scene_key(lsph_kv_line *ln, const char *path, const char *base, lsph_study *s,
+                        raw_input *r, long *members, int *have_members, lsph_error *e) {
+  const char *k = ln->key;
+  char tmp[LSPH_PATH_LEN];
+  int st = LSPH_OK;
+
+  char *dst = NULL;
+  size_t len = 0;
+  int file = 0;
+  if (!strcmp(k, "dem")) dst = s->dem, file = 1;
+  else if (!strcmp(k, "release")) dst = s->release, file = 1;
+  else if (!strcmp(k, "material")) dst = s->material, file = 1;
+  else if (!strcmp(k, "crs")) dst = s->crs, len = sizeof s->crs;
+  else if (!strcmp(k, "dem2bnd_options")) dst = s->dem2bnd_options, len = sizeof s->dem2bnd_options;
+  else if (!strcmp(k, "seed_options")) dst = s->seed_options, len = sizeof s->seed_options;
+  else if (!strcmp(k, "run_options")) dst = s->run_options, len = sizeof s->run_options;
+  if (file) {
+    if ((st = lsph_kv_string(ln, path, 0, tmp, sizeof tmp, e))) return st;
+    if ((st = resolve(s->check_files, path, base, ln->line, "scene", k, tmp, dst, e))) return st;
+  } else if (dst) {
+    if ((st = lsph_kv_string(ln, path, 0, dst, len, e))) return st;
+    if (unsafe(dst, 1)) {
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] %s: holds a shell/make character "
+                       "($#'\"\\`;|&<>(){}*?)", path, ln->line, k);
+    }
+  } else if (!strcmp(k, "spacing") || !strcmp(k, "thickness")) {
+    double *v = k[0] == 's' ? &s->spacing : &s->thickness;
+    if ((st = lsph_kv_number(ln, path, v, e))) return st;
+    if (!(*v > 0)) {
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] %s: %g must be > 0", path,
+                     ln->line, k, *v);
+    }
+  } else if (!strcmp(k, "reach")) {
+    if (strcmp(ln->value, "true") && strcmp(ln->value, "false")) {
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] reach: expected true or false",
+                     path, ln->line);
+    }
+    s->reach = ln->value[0] == 't';
+  } else if (!strcmp(k, "threads")) {
+    long v = 0;
+    if ((st = as_count(ln, path, 1, 1024, &v, e))) return st;
+    s->threads = (int)v;
+  } else {
+    return unknown(ln, path, "dem, spacing, crs, release, thickness, material, reach, "
+                 "threads, dem2bnd_options, seed_options, run_options", e);
+  }
+  return st;
+}
+
+static int products_key(lsph_kv_line *ln, const char *path, const char *base, lsph_study *s,
+                        raw_input *r, long *members, int *have_members, lsph_error *e) {
+  const char *k = ln->key;
+  int st = LSPH_OK;
+
+  if (!strcmp(k, "reach_depth")) {
+    if ((st = lsph_kv_number(ln, path, &s->reach_depth, e))) return st;
+    if (!(s->reach_depth >= 0)) {
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [products] reach_depth must be >= 0",
+                     path, ln->line);
+    }
+  } else if (!strcmp(k, "depth") || !strcmp(k, "speed") || !strcmp(k, "pressure")) {
+    double *v = k[0] == 'd' ? s->depth : k[0] == 's' ? s->speed : s->pressure;
+    int *n = k[0] == 'd' ? &s->ndepth : k[0] == 's' ? &s->nspeed : &s->npressure;
+    if ((st = numbers(ln, path, v, LSPH_ENSEMBLE_MAX_THRESHOLDS, n, e))) return st;
+    for (int i = 0; i < *n; i++)
+      if (!(v[i] >= 0)) {
+        return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [products] %s: threshold %g < 0", path,
+                       ln->line, k, v[i]);
+      }
+  } else {
+    return unknown(ln, path, "reach_depth, depth, speed, pressure", e);
+  }
+  return st;
+}
+
+static int slurm_key(lsph_kv_line *ln, const char *path, const char *base, lsph_study *s,
+                        raw_input *r, long *members, int *have_members, lsph_error *e) {
+  const char *k = ln->key;
+  int st = LSPH_OK;
+
+  char *dst = !strcmp(k, "time") ? s->slurm_time : !strcmp(k, "mem") ? s->slurm_mem
+            : !strcmp(k, "partition") ? s->slurm_partition
+            : !strcmp(k, "account") ? s->slurm_account : NULL;
+  size_t len = !strcmp(k, "time") ? sizeof s->slurm_time : !strcmp(k, "mem") ? sizeof s->slurm_mem
+             : !strcmp(k, "partition") ? sizeof s->slurm_partition : sizeof s->slurm_account;
+  if (dst) {
+    if ((st = lsph_kv_string(ln, path, 0, dst, len, e))) return st;
+    if (unsafe(dst, 0)) {
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [slurm] %s: holds a space or a shell "
+                     "character", path, ln->line, k);
+    }
+  } else if (!strcmp(k, "cpus_per_task")) {
+    long v = 0;
+    if ((st = as_count(ln, path, 1, 1024, &v, e))) return st;
+    s->slurm_cpus = (int)v;
+  } else {
+    return unknown(ln, path, "time, mem, cpus_per_task, partition, account", e);
+  }
+  return st;
+}
+
+static int input_key(lsph_kv_line *ln, const char *path, const char *base, lsph_study *s,
+                        raw_input *r, long *members, int *have_members, lsph_error *e) {
+  const char *t = ln->table, *k = ln->key;
+  int st = LSPH_OK;
+
+  struct { const char *key; int *has; double *v; } num[] = {
+      {"min", &r->has_min, &r->min}, {"max", &r->has_max, &r->max},
+      {"mean", &r->has_mean, &r->mean}, {"sd", &r->has_sd, &r->sd},
+      {"mu", &r->has_mu, &r->mu}, {"sigma", &r->has_sigma, &r->sigma}};
+  int i = 0;
+  while (i < 6 && strcmp(k, num[i].key)) i++;
+  if (i < 6) {
+    if ((st = lsph_kv_number(ln, path, num[i].v, e))) return st;
+    *num[i].has = 1;
+  } else if (!strcmp(k, "distribution")) {
+    if ((st = lsph_kv_string(ln, path, 0, r->dist, sizeof r->dist, e))) return st;
+  } else if (!strcmp(k, "values")) {
+    char *items[LSPH_ENSEMBLE_MAX_CHOICES];
+    if ((st = lsph_kv_array(ln, path, items, LSPH_ENSEMBLE_MAX_CHOICES, &r->nvalues,
+                            &r->quoted, e)))
+      return st;
+    if (!r->nvalues) {
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] values: empty", path, ln->line, t);
+    }
+    for (int v = 0; v < r->nvalues; v++)
+      snprintf(r->values[v], LSPH_PATH_LEN, "%s", items[v]);
+  } else if (!strcmp(k, "weights")) {
+    if ((st = numbers(ln, path, r->weight, LSPH_ENSEMBLE_MAX_CHOICES, &r->nweights, e)))
+      return st;
+  } else {
+    return unknown(ln, path, "distribution, min, max, mean, sd, mu, sigma, values, weights",
+                 e);
+  }
+  return st;
+}
+
 static int read_file(const char *path, lsph_study *s, raw_input *raw, char *base,
                      lsph_error *e) {
   FILE *fp = fopen(path, "r");
@@ -206,7 +374,6 @@ static int read_file(const char *path, lsph_study *s, raw_input *raw, char *base
   int st, cur = -1; /* the input of the current [input.NAME], -1 for another table */
   long members = 0;
   int have_members = 0;
-  char tmp[LSPH_PATH_LEN];
   while (!(st = lsph_kv_next(fp, path, &ln, e)) && !ln.eof) {
     const char *t = ln.table, *k = ln.key;
     if (ln.header) {
@@ -248,153 +415,12 @@ static int read_file(const char *path, lsph_study *s, raw_input *raw, char *base
                      ln.line, k);
       break;
     }
-    if (!strcmp(t, "study")) {
-      if (!strcmp(k, "members")) {
-        double x;
-        if ((st = lsph_kv_number(&ln, path, &x, e))) break;
-        if (!(x >= 1) || x != floor(x) || x > LSPH_ENSEMBLE_MAX_MEMBERS) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [study] members: %g must be a whole "
-                         "number from 1 to %d", path, ln.line, x, LSPH_ENSEMBLE_MAX_MEMBERS);
-          break;
-        }
-        members = (long)x;
-        have_members = 1;
-      } else if (!strcmp(k, "seed")) {
-        long v = 0;
-        if ((st = as_count(&ln, path, 0, 9007199254740992.0, &v, e))) break;
-        s->seed = (uint64_t)v;
-      } else if (!strcmp(k, "sampling")) {
-        if ((st = lsph_kv_string(&ln, path, 0, tmp, sizeof tmp, e))) break;
-        if (strcmp(tmp, "lhs")) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [study] sampling: unknown '%.40s' (lhs)",
-                         path, ln.line, tmp);
-          break;
-        }
-      } else {
-        st = unknown(&ln, path, "members, seed, sampling", e);
-        break;
-      }
-    } else if (!strcmp(t, "scene")) {
-      char *dst = NULL;
-      size_t len = 0;
-      int file = 0;
-      if (!strcmp(k, "dem")) dst = s->dem, file = 1;
-      else if (!strcmp(k, "release")) dst = s->release, file = 1;
-      else if (!strcmp(k, "material")) dst = s->material, file = 1;
-      else if (!strcmp(k, "crs")) dst = s->crs, len = sizeof s->crs;
-      else if (!strcmp(k, "dem2bnd_options")) dst = s->dem2bnd_options, len = sizeof s->dem2bnd_options;
-      else if (!strcmp(k, "seed_options")) dst = s->seed_options, len = sizeof s->seed_options;
-      else if (!strcmp(k, "run_options")) dst = s->run_options, len = sizeof s->run_options;
-      if (file) {
-        if ((st = lsph_kv_string(&ln, path, 0, tmp, sizeof tmp, e))) break;
-        if ((st = resolve(s->check_files, path, base, ln.line, "scene", k, tmp, dst, e))) break;
-      } else if (dst) {
-        if ((st = lsph_kv_string(&ln, path, 0, dst, len, e))) break;
-        if (unsafe(dst, 1)) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] %s: holds a shell/make character "
-                         "($#'\"\\`;|&<>(){}*?)", path, ln.line, k);
-          break;
-        }
-      } else if (!strcmp(k, "spacing") || !strcmp(k, "thickness")) {
-        double *v = k[0] == 's' ? &s->spacing : &s->thickness;
-        if ((st = lsph_kv_number(&ln, path, v, e))) break;
-        if (!(*v > 0)) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] %s: %g must be > 0", path,
-                         ln.line, k, *v);
-          break;
-        }
-      } else if (!strcmp(k, "reach")) {
-        if (strcmp(ln.value, "true") && strcmp(ln.value, "false")) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [scene] reach: expected true or false",
-                         path, ln.line);
-          break;
-        }
-        s->reach = ln.value[0] == 't';
-      } else if (!strcmp(k, "threads")) {
-        long v = 0;
-        if ((st = as_count(&ln, path, 1, 1024, &v, e))) break;
-        s->threads = (int)v;
-      } else {
-        st = unknown(&ln, path, "dem, spacing, crs, release, thickness, material, reach, "
-                     "threads, dem2bnd_options, seed_options, run_options", e);
-        break;
-      }
-    } else if (!strcmp(t, "products")) {
-      if (!strcmp(k, "reach_depth")) {
-        if ((st = lsph_kv_number(&ln, path, &s->reach_depth, e))) break;
-        if (!(s->reach_depth >= 0)) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [products] reach_depth must be >= 0",
-                         path, ln.line);
-          break;
-        }
-      } else if (!strcmp(k, "depth") || !strcmp(k, "speed") || !strcmp(k, "pressure")) {
-        double *v = k[0] == 'd' ? s->depth : k[0] == 's' ? s->speed : s->pressure;
-        int *n = k[0] == 'd' ? &s->ndepth : k[0] == 's' ? &s->nspeed : &s->npressure;
-        if ((st = numbers(&ln, path, v, LSPH_ENSEMBLE_MAX_THRESHOLDS, n, e))) break;
-        for (int i = 0; i < *n; i++)
-          if (!(v[i] >= 0)) {
-            st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [products] %s: threshold %g < 0", path,
-                           ln.line, k, v[i]);
-            goto out;
-          }
-      } else {
-        st = unknown(&ln, path, "reach_depth, depth, speed, pressure", e);
-        break;
-      }
-    } else if (!strcmp(t, "slurm")) {
-      char *dst = !strcmp(k, "time") ? s->slurm_time : !strcmp(k, "mem") ? s->slurm_mem
-                : !strcmp(k, "partition") ? s->slurm_partition
-                : !strcmp(k, "account") ? s->slurm_account : NULL;
-      size_t len = !strcmp(k, "time") ? sizeof s->slurm_time : !strcmp(k, "mem") ? sizeof s->slurm_mem
-                 : !strcmp(k, "partition") ? sizeof s->slurm_partition : sizeof s->slurm_account;
-      if (dst) {
-        if ((st = lsph_kv_string(&ln, path, 0, dst, len, e))) break;
-        if (unsafe(dst, 0)) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [slurm] %s: holds a space or a shell "
-                         "character", path, ln.line, k);
-          break;
-        }
-      } else if (!strcmp(k, "cpus_per_task")) {
-        long v = 0;
-        if ((st = as_count(&ln, path, 1, 1024, &v, e))) break;
-        s->slurm_cpus = (int)v;
-      } else {
-        st = unknown(&ln, path, "time, mem, cpus_per_task, partition, account", e);
-        break;
-      }
-    } else { /* [input.NAME] */
-      raw_input *r = &raw[cur];
-      struct { const char *key; int *has; double *v; } num[] = {
-          {"min", &r->has_min, &r->min}, {"max", &r->has_max, &r->max},
-          {"mean", &r->has_mean, &r->mean}, {"sd", &r->has_sd, &r->sd},
-          {"mu", &r->has_mu, &r->mu}, {"sigma", &r->has_sigma, &r->sigma}};
-      int i = 0;
-      while (i < 6 && strcmp(k, num[i].key)) i++;
-      if (i < 6) {
-        if ((st = lsph_kv_number(&ln, path, num[i].v, e))) break;
-        *num[i].has = 1;
-      } else if (!strcmp(k, "distribution")) {
-        if ((st = lsph_kv_string(&ln, path, 0, r->dist, sizeof r->dist, e))) break;
-      } else if (!strcmp(k, "values")) {
-        char *items[LSPH_ENSEMBLE_MAX_CHOICES];
-        if ((st = lsph_kv_array(&ln, path, items, LSPH_ENSEMBLE_MAX_CHOICES, &r->nvalues,
-                                &r->quoted, e)))
-          break;
-        if (!r->nvalues) {
-          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [%s] values: empty", path, ln.line, t);
-          break;
-        }
-        for (int v = 0; v < r->nvalues; v++)
-          snprintf(r->values[v], LSPH_PATH_LEN, "%s", items[v]);
-      } else if (!strcmp(k, "weights")) {
-        if ((st = numbers(&ln, path, r->weight, LSPH_ENSEMBLE_MAX_CHOICES, &r->nweights, e)))
-          break;
-      } else {
-        st = unknown(&ln, path, "distribution, min, max, mean, sd, mu, sigma, values, weights",
-                     e);
-        break;
-      }
-    }
+    if (!strcmp(t, "study")) st = study_key(&ln, path, base, s, NULL, &members, &have_members, e);
+    else if (!strcmp(t, "scene")) st = scene_key(&ln, path, base, s, NULL, &members, &have_members, e);
+    else if (!strcmp(t, "products")) st = products_key(&ln, path, base, s, NULL, &members, &have_members, e);
+    else if (!strcmp(t, "slurm")) st = slurm_key(&ln, path, base, s, NULL, &members, &have_members, e);
+    else st = input_key(&ln, path, base, s, &raw[cur], &members, &have_members, e);
+    if (st) break;
   }
 out:
   fclose(fp);
