@@ -439,6 +439,9 @@ int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result 
   ensemble x = {.dir = o->dir, .res = res};
   char p[LSPH_PATH_LEN + 32], out[LSPH_PATH_LEN + 32], tmpdir[LSPH_PATH_LEN + 48];
   snprintf(p, sizeof p, "%s/study.toml", o->dir);
+  if (access(p, F_OK))
+    return lsph_fail(e, LSPH_EDATA, "%s: not a study folder (no study.toml: lsph-ensemble "
+                     "sample makes one)", o->dir);
   int st = lsph_study_read_unchecked(p, &x.s, e);
   if (st) return st;
   int made_tmp = 0;

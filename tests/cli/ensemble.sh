@@ -195,6 +195,12 @@ printf '%s\nspacng = 2\n' "$base" |
 printf '%s\n' "$base" | sed 's/slope.tif/nothere.tif/' |
   bad "a missing DEM" "\[scene\] dem: .*nothere.tif: No such file"
 
+mkdir notastudy
+"$E" products notastudy 2> nots.err
+rc=$?
+check "products of a folder that is no study: exit 1, one line: $(cat nots.err)" \
+  '[ $rc -eq 1 ] && [ $(wc -l < nots.err) -eq 1 ] && grep -q "^ensemble: notastudy: not a study folder" nots.err'
+
 # ---- a folder of another study ----------------------------------------------
 sed 's/seed = 7/seed = 8/' study.toml > other.toml
 "$E" sample other.toml -o st 2> other.err
