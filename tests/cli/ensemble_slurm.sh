@@ -60,12 +60,18 @@ NodeName=$host NodeAddr=127.0.0.1 CPUs=2 RealMemory=1000 State=UNKNOWN
 PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$C/slurm.conf
-stop() {
-  local f
+stop() { # the daemons this test started, by their pid files; wait until they are gone
+  local f pids=() pid
   for f in slurmd slurmctld munged; do
-    [ -s "$C/$f.pid" ] && kill "$(cat "$C/$f.pid")" 2> /dev/null
+    [ -s "$C/$f.pid" ] && pids+=("$(cat "$C/$f.pid")")
   done
-  sleep 1
+  for pid in "${pids[@]}"; do kill "$pid" 2> /dev/null; done
+  for _ in $(seq 50); do
+    alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2> /dev/null && alive=1; done
+    [ $alive -eq 0 ] && break
+    sleep 0.2
+  done
   rm -rf "$T"
 }
 trap stop EXIT
