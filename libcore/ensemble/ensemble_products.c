@@ -426,6 +426,21 @@ static int write_tables(const ensemble *x, const char *tmpdir, lsph_error *e) {
       fprintf(fp, "%s,%s,%.17g,%zu\n", t->names[j], fig_key[f], spearman(a, b, k, ra, rb, idx),
               k);
     }
+  if ((st = close_table(fp, p, e)) || !x->s.saltelli) goto done;
+
+  /* sobol.csv: with Saltelli's design, first-order and total indices */
+  st = LSPH_EIO;
+  if (!(fp = open_table(tmpdir, "sobol.csv", p, sizeof p, e))) goto done;
+  fprintf(fp, "input,figure,first_order,total,base_rows_used,base_rows\n");
+  double S[LSPH_ENSEMBLE_MAX_INPUTS], ST[LSPH_ENSEMBLE_MAX_INPUTS];
+  for (int f = 0; f < NFIG; f++) {
+    for (long i = 0; i < n; i++) xv[i] = m[i].ok ? m[i].fig[f] : NAN;
+    size_t used;
+    lsph_sobol_indices(xv, (size_t)x->s.base, t->ncols, S, ST, &used);
+    for (int j = 0; j < t->ncols; j++)
+      fprintf(fp, "%s,%s,%.17g,%.17g,%zu,%ld\n", t->names[j], fig_key[f], S[j], ST[j], used,
+              x->s.base);
+  }
   st = close_table(fp, p, e);
 done:
   free(xv);

@@ -65,6 +65,65 @@ int lsph_lhs(size_t n, int k, uint64_t seed, double *u, lsph_error *e) {
   return LSPH_OK;
 }
 
+int lsph_saltelli(size_t n, int k, uint64_t seed, double *u, lsph_error *e) {
+  double *ab = malloc(n * 2 * (size_t)k * sizeof *ab);
+  if (!ab) return lsph_fail(e, LSPH_ENOMEM, "Saltelli design of %zu rows: out of memory", n);
+  int st = lsph_lhs(n, 2 * k, seed, ab, e);
+  if (st) {
+    free(ab);
+    return st;
+  }
+  size_t kk = (size_t)k;
+  for (size_t r = 0; r < n; r++)
+    for (size_t j = 0; j < kk; j++) {
+      double a = ab[r * 2 * kk + j], b = ab[r * 2 * kk + kk + j];
+      u[r * kk + j] = a;              /* A */
+      u[(n + r) * kk + j] = b;        /* B */
+      for (size_t i = 0; i < kk; i++) /* AB_i: A, column i from B */
+        u[((2 + i) * n + r) * kk + j] = j == i ? b : a;
+    }
+  free(ab);
+  return LSPH_OK;
+}
+
+void lsph_sobol_indices(const double *f, size_t n, int k, double *S, double *ST,
+                        size_t *used) {
+  size_t m = 0;
+  double mean = 0;
+  for (size_t r = 0; r < n; r++) {
+    int ok = 1;
+    for (int b = 0; b < k + 2; b++) ok &= isfinite(f[(size_t)b * n + r]) != 0;
+    if (!ok) continue;
+    m++;
+    mean += f[r] + f[n + r];
+  }
+  *used = m;
+  for (int i = 0; i < k; i++) S[i] = ST[i] = NAN;
+  if (m < 2) return;
+  mean /= (double)(2 * m);
+  double var = 0;
+  for (size_t r = 0; r < n; r++) {
+    int ok = 1;
+    for (int b = 0; b < k + 2; b++) ok &= isfinite(f[(size_t)b * n + r]) != 0;
+    if (ok) var += (f[r] - mean) * (f[r] - mean) + (f[n + r] - mean) * (f[n + r] - mean);
+  }
+  var /= (double)(2 * m - 1);
+  if (!(var > 0)) return;
+  for (int i = 0; i < k; i++) {
+    double s1 = 0, st = 0;
+    for (size_t r = 0; r < n; r++) {
+      int ok = 1;
+      for (int b = 0; b < k + 2; b++) ok &= isfinite(f[(size_t)b * n + r]) != 0;
+      if (!ok) continue;
+      double fa = f[r], fb = f[n + r], fab = f[(2 + (size_t)i) * n + r];
+      s1 += fb * (fab - fa);
+      st += (fa - fab) * (fa - fab);
+    }
+    S[i] = s1 / (double)m / var;
+    ST[i] = st / (double)m / (2 * var);
+  }
+}
+
 double lsph_normal_quantile(double p) {
   if (!(p > 0 && p < 1)) return p == 0 ? -INFINITY : p == 1 ? INFINITY : NAN;
   static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,

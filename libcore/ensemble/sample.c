@@ -284,7 +284,8 @@ int lsph_ensemble_sample(const lsph_sample_options *o, const lsph_log *lg, lsph_
     st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", o->study);
     goto done;
   }
-  if ((st = lsph_lhs(n, k, s.seed, u, e))) goto done;
+  st = s.saltelli ? lsph_saltelli((size_t)s.base, k, s.seed, u, e) : lsph_lhs(n, k, s.seed, u, e);
+  if (st) goto done;
   int w = lsph_member_width(s.members);
 
   /* samples.csv */
@@ -316,8 +317,8 @@ int lsph_ensemble_sample(const lsph_sample_options *o, const lsph_log *lg, lsph_
   if ((st = lsph_write_atomic(p, mk.s, mk.n, 0, e))) goto done;
   snprintf(p, sizeof p, "%s/slurm.sh", dir);
   if ((st = lsph_write_atomic(p, sl.s, sl.n, 0755, e))) goto done;
-  lsph_logf(lg, LSPH_LOG_INFO, "%ld members of %d inputs (Latin hypercube, seed %llu) in %s",
-            s.members, k, (unsigned long long)s.seed, dir);
+  lsph_logf(lg, LSPH_LOG_INFO, "%ld members of %d inputs (%s, seed %llu) in %s", s.members, k,
+            s.saltelli ? "Saltelli design" : "Latin hypercube", (unsigned long long)s.seed, dir);
 done:
   free(study_text);
   free(u);

@@ -219,10 +219,12 @@ static int study_key(lsph_kv_line *ln, const char *path, const char *base, lsph_
     s->seed = (uint64_t)v;
   } else if (!strcmp(k, "sampling")) {
     if ((st = lsph_kv_string(ln, path, 0, tmp, sizeof tmp, e))) return st;
-    if (strcmp(tmp, "lhs")) {
-      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [study] sampling: unknown '%.40s' (lhs)",
-                     path, ln->line, tmp);
+    if (strcmp(tmp, "lhs") && strcmp(tmp, "saltelli")) {
+      return lsph_fail(e, LSPH_EDATA,
+                       "%s: line %ld: [study] sampling: unknown '%.40s' (lhs, saltelli)", path,
+                       ln->line, tmp);
     }
+    s->saltelli = !strcmp(tmp, "saltelli");
   } else {
     return unknown(ln, path, "members, seed, sampling", e);
   }
@@ -428,6 +430,7 @@ out:
   if (!have_members)
     return lsph_fail(e, LSPH_EDATA, "%s: [study] members: not given", path);
   s->members = members;
+  s->base = members;
   return LSPH_OK;
 }
 
@@ -455,6 +458,15 @@ static int study_read(const char *path, lsph_study *s, int check, lsph_error *e)
   if (st) return st;
   int varies[LSPH_NPARAMS] = {0};
   for (int j = 0; j < s->ninputs; j++) varies[s->input[j].param] = 1;
+  if (s->saltelli) { /* the base sample's n rows become n (k + 2) members */
+    if (!s->ninputs)
+      return lsph_fail(e, LSPH_EDATA, "%s: [study] sampling: saltelli needs an [input.NAME]",
+                       path);
+    if (s->base > LSPH_ENSEMBLE_MAX_MEMBERS / (s->ninputs + 2))
+      return lsph_fail(e, LSPH_EDATA, "%s: [study] members: %ld x (%d inputs + 2) is more than "
+                       "%d members", path, s->base, s->ninputs, LSPH_ENSEMBLE_MAX_MEMBERS);
+    s->members = s->base * (s->ninputs + 2);
+  }
   if (!s->dem[0]) return lsph_fail(e, LSPH_EDATA, "%s: [scene] dem: not given", path);
   if (!(s->spacing > 0)) return lsph_fail(e, LSPH_EDATA, "%s: [scene] spacing: not given", path);
   if (!s->material[0]) return lsph_fail(e, LSPH_EDATA, "%s: [scene] material: not given", path);

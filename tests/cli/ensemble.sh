@@ -159,6 +159,47 @@ for i in 0 1 2 3; do SLURM_ARRAY_TASK_ID=$i bash st2/slurm.sh > /dev/null 2>&1; 
 check "slurm.sh's tasks run the members; the rasters equal make -j2's bit for bit" \
   'same_rasters keep st2/products'
 
+# ---- Saltelli's design and Sobol indices ------------------------------------
+# 3 base rows x (2 inputs + 2) = 12 members; the indices recomputed from
+# members.csv with the estimators of docs/ensembles.md
+sed -e 's/^seed = 7$/seed = 7\nsampling = "saltelli"\nmembers = 3/' -e '/^members = 4$/d' \
+  -e 's/^thickness = 4$/thickness = 4\nrelease = "src_a.geojson"/' -e '/^\[input.release\]/,$d' \
+  study.toml > sobol.toml
+"$E" sample sobol.toml -o sob -q
+check "a Saltelli design of 3 base rows and 2 inputs: 12 members" \
+  '[ "$(($(wc -l < sob/samples.csv) - 1))" -eq 12 ] && grep -q "^#SBATCH --array=0-11$" sob/slurm.sh'
+make -C sob -j2 > sob.out 2>&1 && "$E" products sob -q
+rc=$?
+$PY - sob > sob.check 2>&1 <<'PYEOF'
+import csv, sys, math
+d = sys.argv[1]
+s = list(csv.DictReader(open(d + "/samples.csv")))
+n, k, names = 3, 2, ["friction_angle", "cohesion"]
+x = [[float(r[c]) for c in names] for r in s]
+for i in range(k):  # AB_i: A with column i from B
+    for r in range(n):
+        ab, a, b = x[(2 + i) * n + r], x[r], x[n + r]
+        assert all(ab[j] == (b[j] if j == i else a[j]) for j in range(k)), (i, r)
+m = list(csv.DictReader(open(d + "/products/members.csv")))
+sob = {(r["input"], r["figure"]): r for r in csv.DictReader(open(d + "/products/sobol.csv"))}
+for fig in ["runout_m", "h_over_l", "deposit_area_m2", "deposit_volume_m3"]:
+    f = [float(r[fig]) for r in m]
+    A, B = f[:n], f[n:2 * n]
+    mean = sum(A + B) / (2 * n)
+    var = sum((v - mean) ** 2 for v in A + B) / (2 * n - 1)
+    for i, name in enumerate(names):
+        AB = f[(2 + i) * n:(3 + i) * n]
+        S = sum(B[r] * (AB[r] - A[r]) for r in range(n)) / n / var if var > 0 else float("nan")
+        ST = sum((A[r] - AB[r]) ** 2 for r in range(n)) / n / (2 * var) if var > 0 else float("nan")
+        got = sob[(name, fig)]
+        for w, g in ((S, float(got["first_order"])), (ST, float(got["total"]))):
+            assert (math.isnan(w) and math.isnan(g)) or abs(w - g) <= 1e-9 * max(1, abs(w)), (fig, name, w, g)
+        assert got["base_rows_used"] == "3", got
+print("sobol.csv equal to the estimators recomputed")
+PYEOF
+check "Sobol indices of the 12 members equal the estimators recomputed in Python ($(tail -1 sob.check))" \
+  '[ $rc -eq 0 ] && grep -q "^sobol.csv equal" sob.check'
+
 # ---- bad study files: one line naming the file and the key ----------------
 bad() { # description, expected text, then the study file's text on stdin
   cat > bad.toml

@@ -87,5 +87,76 @@ int main(void) {
   for (int i = 0; i < 10; i++) count[(int)lsph_ensemble_value(&ch, c10[i])]++;
   CHECK(count[0] == 5 && count[1] == 5, "choice of 2 over 10 members: %d and %d (5 and 5)",
         count[0], count[1]);
+  /* Saltelli's design: A and B hypercubes, AB_i = A with B's column i */
+  {
+    size_t n = 50;
+    int k = 3;
+    double *u = malloc(n * (size_t)(k + 2) * (size_t)k * sizeof *u);
+    CHECK(lsph_saltelli(n, k, 11, u, &e) == LSPH_OK, "saltelli: %s", e.msg);
+    check_strata(u, n, k, "saltelli A");
+    check_strata(u + n * (size_t)k, n, k, "saltelli B");
+    int shape = 1, differ = 0;
+    for (int i = 0; i < k; i++)
+      for (size_t r = 0; r < n; r++)
+        for (int j = 0; j < k; j++) {
+          double ab = u[((2 + (size_t)i) * n + r) * (size_t)k + (size_t)j];
+          double want = u[((j == i ? n : 0) + r) * (size_t)k + (size_t)j];
+          shape &= ab == want;
+          differ |= u[r * (size_t)k + (size_t)j] != u[(n + r) * (size_t)k + (size_t)j];
+        }
+    CHECK(shape && differ, "AB_i is A with column i from B, and B is not A");
+    free(u);
+  }
+  /* Sobol indices of the Ishigami function, f = sin x1 + a sin^2 x2 +
+     b x3^4 sin x1 on [-pi, pi]^3 with a = 7, b = 0.1, against its analytic
+     partial variances: V1 = (1 + b pi^4 / 5)^2 / 2, V2 = a^2 / 8,
+     V13 = 8 b^2 pi^8 / 225, V = V1 + V2 + V13 (S1 0.3139, S2 0.4424, S3 0;
+     ST1 0.5576, ST2 0.4424, ST3 0.2437). Tolerance 0.03: the estimators'
+     Monte Carlo error at n = 20000 base rows, measured over seeds 1..10,
+     is at most 0.013 (Saltelli 2010's S_i, Jansen's ST_i). */
+  {
+    size_t n = 20000;
+    int k = 3;
+    double a = 7, b = 0.1;
+    double *u = malloc(n * (size_t)(k + 2) * (size_t)k * sizeof *u);
+    double *f = malloc(n * (size_t)(k + 2) * sizeof *f);
+    CHECK(lsph_saltelli(n, k, 5, u, &e) == LSPH_OK, "saltelli n=20000");
+    for (size_t r = 0; r < n * (size_t)(k + 2); r++) {
+      double x1 = -M_PI + 2 * M_PI * u[r * 3], x2 = -M_PI + 2 * M_PI * u[r * 3 + 1],
+             x3 = -M_PI + 2 * M_PI * u[r * 3 + 2];
+      f[r] = sin(x1) + a * sin(x2) * sin(x2) + b * pow(x3, 4) * sin(x1);
+    }
+    double p4 = pow(M_PI, 4), v1 = 0.5 * (1 + b * p4 / 5) * (1 + b * p4 / 5), v2 = a * a / 8,
+           v13 = 8 * b * b * p4 * p4 / 225, v = v1 + v2 + v13;
+    double S[3], ST[3];
+    size_t used;
+    lsph_sobol_indices(f, n, k, S, ST, &used);
+    CHECK(used == n, "all %zu base rows used", used);
+    CHECK_CLOSE(S[0], v1 / v, 0.03, "Ishigami S1");
+    CHECK_CLOSE(S[1], v2 / v, 0.03, "Ishigami S2");
+    CHECK_CLOSE(S[2], 0.0, 0.03, "Ishigami S3");
+    CHECK_CLOSE(ST[0], (v1 + v13) / v, 0.03, "Ishigami ST1");
+    CHECK_CLOSE(ST[1], v2 / v, 0.03, "Ishigami ST2");
+    CHECK_CLOSE(ST[2], v13 / v, 0.03, "Ishigami ST3");
+    if (getenv("LSPH_SOBOL_SPREAD")) /* the spread the tolerance rests on */
+      for (uint64_t seed = 1; seed <= 10; seed++) {
+        lsph_saltelli(n, k, seed, u, &e);
+        for (size_t r = 0; r < n * (size_t)(k + 2); r++) {
+          double x1 = -M_PI + 2 * M_PI * u[r * 3], x2 = -M_PI + 2 * M_PI * u[r * 3 + 1],
+                 x3 = -M_PI + 2 * M_PI * u[r * 3 + 2];
+          f[r] = sin(x1) + a * sin(x2) * sin(x2) + b * pow(x3, 4) * sin(x1);
+        }
+        lsph_sobol_indices(f, n, k, S, ST, &used);
+        printf("seed %2d: S %+.4f %+.4f %+.4f  ST %+.4f %+.4f %+.4f (errors)\n", (int)seed,
+               S[0] - v1 / v, S[1] - v2 / v, S[2], ST[0] - (v1 + v13) / v, ST[1] - v2 / v,
+               ST[2] - v13 / v);
+      }
+    /* a failed member drops its base row */
+    f[2 * n + 7] = NAN;
+    lsph_sobol_indices(f, n, k, S, ST, &used);
+    CHECK(used == n - 1, "a NaN member drops its base row: %zu used", used);
+    free(u);
+    free(f);
+  }
   return test_summary("ensemble_lhs");
 }

@@ -53,7 +53,10 @@ typedef struct lsph_ensemble_input {
 
 typedef struct lsph_study {
   char path[LSPH_PATH_LEN];
-  long members;
+  /* the runs; with a Saltelli design base (k + 2), base being [study]
+     members, else base itself */
+  long members, base;
+  int saltelli; /* sampling = "saltelli" (Sobol indices), else a Latin hypercube */
   uint64_t seed;
   /* [scene]: paths made absolute against the study file's folder */
   char dem[LSPH_PATH_LEN], release[LSPH_PATH_LEN], material[LSPH_PATH_LEN];
@@ -98,6 +101,21 @@ double lsph_rng_uniform(lsph_rng *r); /* [0, 1), 53 bits */
  * for each j the strata floor(u * n) over i are 0..n-1, each once. The
  * draws follow the seed alone: the same seed gives the same design. */
 int lsph_lhs(size_t n, int k, uint64_t seed, double *u, lsph_error *e);
+
+/* Saltelli's design for Sobol indices: two independent n-point Latin
+ * hypercubes A and B (one of 2k dimensions, split) and, for each input i,
+ * AB_i = A with column i taken from B. u holds n (k + 2) rows of k: the n
+ * rows of A, then B, then AB_0 .. AB_{k-1}. */
+int lsph_saltelli(size_t n, int k, uint64_t seed, double *u, lsph_error *e);
+
+/* Sobol first-order and total indices of f over Saltelli's design (f in
+ * the row order of lsph_saltelli: n (k + 2) values): S_i = mean(f_B
+ * (f_ABi - f_A)) / V (Saltelli et al. 2010), ST_i = mean((f_A - f_ABi)^2) /
+ * (2 V) (Jansen 1999), V the variance of f over A and B together. A base
+ * row with any non-finite value among its k + 2 is left out; *used is the
+ * count kept. S and ST are NaN when fewer than 2 rows are kept or V = 0. */
+void lsph_sobol_indices(const double *f, size_t n, int k, double *S, double *ST,
+                        size_t *used);
 
 /* The standard normal quantile (Acklam's rational approximation refined by
  * one Halley step on erfc: relative error near 1e-15). */
