@@ -36,6 +36,7 @@ unit_tests = {
   'pipefile': 'unit/test_pipefile.c',
   'accuracy': 'unit/test_accuracy.c',
   'run_options': 'unit/test_run_options.c',
+  'ensemble_lhs': 'unit/test_ensemble_lhs.c',
 }
 foreach name, src : unit_tests
   test(name, executable('test_' + name, src, dependencies: test_util_dep),
@@ -76,6 +77,7 @@ cli_tests = {
   'cli_case_flume': 'cli/case_flume.sh',
   'stability_quick': 'cli/stability_quick.sh',
   'validation_quick': 'cli/validation_quick.sh',
+  'cli_ensemble': 'cli/ensemble.sh',
 }
 foreach name, script : cli_tests
   test(name, bash, args: [files(script)], env: test_env, suite: 'cli',
