@@ -35,7 +35,7 @@ static void usage(void) {
       "\n"
       "Options:\n"
       "  -o DIR              the study folder (sample) or products folder\n"
-      "      --overwrite     sample: replace another study's members\n"
+      "      --overwrite, --force  sample: replace another study's members\n"
       "  -q, --quiet         no informational messages\n"
       "  -h, --help          show this help and exit\n"
       "  -V, --version       show versions and exit\n"
@@ -71,7 +71,9 @@ int main(int argc, char **argv) {
       {NULL, 0, NULL, 0}};
   const char *out = NULL;
   int overwrite = 0, quiet = 0, c;
-  while ((c = getopt_long(argc, argv, ":o:qhV", longopts, NULL)) != -1) {
+  static const char shorts[] = ":o:qhV";
+  tool_list_options(argc, argv, longopts, shorts);
+  while ((c = getopt_long(argc, argv, shorts, longopts, NULL)) != -1) {
     switch (c) {
       case 'o': out = optarg; break;
       case OPT_OVERWRITE: overwrite = 1; break;

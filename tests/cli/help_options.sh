@@ -1,7 +1,8 @@
 #!/bin/bash
 # Every option a tool accepts is in its --help, and every option --help
 # lists is accepted: for each of the five tools, the options of its
-# getopt_long table, as its hidden --list-options prints them (lsph-run:
+# getopt_long table, as its hidden --list-options prints them (the sixth,
+# lsph-ensemble, likewise) (lsph-run:
 # generated from the table of libcore/include/lsph/run_controls.h, like its
 # --help; the others: tool_list_options over their own tables), against the
 # options named at the head of --help's option lines.
@@ -24,7 +25,7 @@ accepted() {
   "$1" --list-options | grep -vx -- '--list-options' | sort -u
 }
 
-for tool in dem2bnd seed run post case; do
+for tool in dem2bnd seed run post case ensemble; do
   exe=$B/lsph-$tool
   documented "$exe" > "$T/$tool.help" || { check "lsph-$tool --help runs" false; continue; }
   accepted "$exe" > "$T/$tool.list" || { check "lsph-$tool --list-options runs" false; continue; }
