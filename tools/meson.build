@@ -5,11 +5,24 @@ tool_common = static_library('tool_common', 'tool_common.c',
 tool_common_dep = declare_dependency(link_with: tool_common,
   dependencies: lsph_dep, include_directories: include_directories('.'))
 
+# Where lsph-post finds the gnuplot scripts of scripts/plots: LSPH_PLOT_SCRIPTS,
+# else the installed copy, else the source tree (tools/post_plots.c).
+lsph_plots_install_dir = get_option('datadir') / 'lsph' / 'plots'
+lsph_plots_conf = configuration_data()
+lsph_plots_conf.set_quoted('LSPH_PLOTS_SOURCE_DIR',
+  meson.project_source_root() / 'scripts' / 'plots')
+lsph_plots_conf.set_quoted('LSPH_PLOTS_INSTALL_DIR',
+  get_option('prefix') / lsph_plots_install_dir)
+configure_file(output: 'plots_config.h', configuration: lsph_plots_conf)
+install_data(files('../scripts/plots/deposit.gp', '../scripts/plots/profile.gp',
+                   '../scripts/plots/motion.gp', '../scripts/plots/energy.gp'),
+  install_dir: lsph_plots_install_dir)
+
 # name: source file. Add a line here as each stage lands.
 lsph_tools = {
   'seed': files('seed.c'),
   'dem2bnd': files('dem2bnd.c'),
-  'post': files('post.c'),
+  'post': files('post.c', 'post_plots.c'),
   'run': files('run.c'),
   'case': files('case.c'),
 }

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "lsph/report.h"
+#include "post_plots.h"
 #include "tool_common.h"
 
 static void usage(void) {
@@ -41,8 +42,9 @@ static void usage(void) {
       "  --outline FILE      the deposit outline (.geojson, .json or .gpkg) in the\n"
       "                      run's CRS (2D: the deposit's stretches of the profile)\n"
       "  --plots DIR         PNG pictures through gnuplot (on PATH): deposit.png,\n"
-      "                      motion.png, energy.png, with the TSV tables they plot;\n"
-      "                      the scripts come from LSPH_PLOT_SCRIPTS if set\n"
+      "                      motion.png, energy.png, with the TSV tables they plot\n"
+      "                      and each one's gnuplot variables (NAME_vars.gp); the\n"
+      "                      scripts come from LSPH_PLOT_SCRIPTS if set\n"
       "  --series FILE       the time series as a TSV table: time, kinetic energy,\n"
       "                      max speed, front and rear travel and speed, and the\n"
       "                      mean speed sqrt(2 KE / M)\n"
@@ -144,6 +146,13 @@ int main(int argc, char **argv) {
   lsph_log lg = tool_log(a.quiet);
   lsph_error e = {0};
   lsph_report r;
+  post_plotter plotter;
+  if (a.opt.plots_dir) { /* before any work: gnuplot and its scripts */
+    int st = post_plotter_init(&plotter, &e);
+    if (st) return tool_report(st, &e);
+    a.opt.plot = post_plotter_draw;
+    a.opt.plot_ctx = &plotter;
+  }
   int st = lsph_post_run(in, &a.opt, &r, &lg, &e);
   tool_progress_done();
   if (st) return tool_report(st, &e);

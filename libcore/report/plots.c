@@ -1,103 +1,97 @@
-/* Pictures of a run through gnuplot: post writes the tables the scripts of
- * scripts/plots/ read (TSV) and runs gnuplot on each. The hillshade under
- * the deposit map comes from GDAL's DEM processing. */
+/* The pictures of a run. post writes the tables the gnuplot scripts of
+ * scripts/plots/ read (TSV) and, beside each picture, its variables file
+ * (NAME_vars.gp: title, labels and figures, and the tables by their final
+ * names), then hands each picture to the caller's plotter (lsph_plot_job;
+ * tools/post_plots.c runs gnuplot): libcore itself runs no program. The
+ * hillshade under the deposit map comes from GDAL's DEM processing. */
 #include <errno.h>
-#include <fcntl.h>
 #include <gdal.h>
 #include <gdal_utils.h>
 #include <cpl_conv.h>
 #include <cpl_error.h>
+#include <ogr_srs_api.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "lsph/cgal_shim.h"
 #include "post_internal.h"
-#include "report/plots_config.h"
 
-int post_find_gnuplot(char *buf, size_t len, lsph_error *e) {
-  const char *path = getenv("PATH");
-  if (!path || !*path) path = "/usr/bin:/bin";
-  const char *s = path;
-  while (*s) {
-    const char *colon = strchr(s, ':');
-    size_t n = colon ? (size_t)(colon - s) : strlen(s);
-    if (n == 0)
-      snprintf(buf, len, "./gnuplot");
-    else
-      snprintf(buf, len, "%.*s/gnuplot", (int)n, s);
-    struct stat sb;
-    if (stat(buf, &sb) == 0 && S_ISREG(sb.st_mode) && access(buf, X_OK) == 0) return LSPH_OK;
-    if (!colon) break;
-    s = colon + 1;
+/* Growing text; oom set on a failed allocation. */
+typedef struct text {
+  char *s;
+  size_t n, cap;
+  int oom;
+} text;
+
+static void tcat(text *t, const char *fmt, ...) {
+  if (t->oom) return;
+  va_list ap;
+  va_start(ap, fmt);
+  int need = vsnprintf(NULL, 0, fmt, ap);
+  va_end(ap);
+  if (need < 0) {
+    t->oom = 1;
+    return;
   }
-  buf[0] = '\0';
-  return lsph_fail(e, LSPH_EDATA,
-                   "gnuplot: not found on PATH (install gnuplot-nox, or leave out --plots)");
-}
-
-static const char *scripts_dir(const char *given) {
-  static char buf[4096];
-  if (given && *given) return given;
-  const char *env = getenv("LSPH_PLOT_SCRIPTS");
-  if (env && *env) return env;
-  snprintf(buf, sizeof buf, "%s/deposit.gp", LSPH_PLOTS_INSTALL_DIR);
-  if (access(buf, R_OK) == 0) return LSPH_PLOTS_INSTALL_DIR;
-  return LSPH_PLOTS_SOURCE_DIR;
+  if (t->n + (size_t)need + 1 > t->cap) {
+    size_t cap = 2 * (t->n + (size_t)need + 1) + 256;
+    char *s = realloc(t->s, cap);
+    if (!s) {
+      t->oom = 1;
+      return;
+    }
+    t->s = s;
+    t->cap = cap;
+  }
+  va_start(ap, fmt);
+  vsnprintf(t->s + t->n, t->cap - t->n, fmt, ap);
+  va_end(ap);
+  t->n += (size_t)need;
 }
 
 /* A gnuplot string literal: single quotes, inner quotes doubled. */
-static void gp_quote(char *buf, size_t len, const char *s) {
-  size_t k = 0;
-  if (k < len - 1) buf[k++] = '\'';
-  for (; *s && k + 3 < len; s++) {
-    if (*s == '\'') buf[k++] = '\'';
-    buf[k++] = *s;
-  }
-  buf[k++] = '\'';
-  buf[k] = '\0';
+static void tquote(text *t, const char *s) {
+  tcat(t, "'");
+  for (; *s; s++) tcat(t, *s == '\'' ? "''" : "%c", *s);
+  tcat(t, "'");
 }
 
-/* Run gnuplot -e assignments script, its chatter to a log; failure quotes
- * the log's first line. */
-static int run_gnuplot(const char *gnuplot, const char *assignments, const char *script,
-                       const char *logpath, lsph_error *e) {
-  pid_t pid = fork();
-  if (pid < 0) return lsph_fail(e, LSPH_EIO, "gnuplot: cannot start: %s", strerror(errno));
-  if (pid == 0) {
-    int fd = open(logpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    int null = open("/dev/null", O_RDONLY);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-    }
-    if (null >= 0) dup2(null, STDIN_FILENO);
-    execl(gnuplot, "gnuplot", "-e", assignments, script, (char *)NULL);
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  int st = LSPH_OK;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    char line[512] = "";
-    FILE *lg = fopen(logpath, "r");
-    if (lg) {
-      /* the first line that says something */
-      while (fgets(line, sizeof line, lg)) {
-        line[strcspn(line, "\n")] = '\0';
-        if (line[strspn(line, " \t^")]) break;
-      }
-      fclose(lg);
-    }
-    st = lsph_fail(e, LSPH_EIO, "%s: gnuplot failed: %s", script,
-                   line[0] ? line : "no message");
-  }
-  unlink(logpath);
-  return st;
+/* A picture's variables: the file's statements (tables by their names in
+ * DIR) and the job's (the same tables by their temporary names). */
+typedef struct plot_vars {
+  text file, job;
+} plot_vars;
+
+static void vars_free(plot_vars *v) {
+  free(v->file.s);
+  free(v->job.s);
+  memset(v, 0, sizeof *v);
+}
+
+static void var_str(plot_vars *v, const char *name, const char *fmt, ...) {
+  char buf[2048];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  tcat(&v->file, "%s = ", name);
+  tquote(&v->file, buf);
+  tcat(&v->file, "\n");
+}
+
+static void var_num(plot_vars *v, const char *name, double x) {
+  tcat(&v->file, "%s = %.10g\n", name, isfinite(x) ? x : 0.0);
+}
+
+static void var_table(plot_vars *v, const char *name, const char *base, const char *tmp) {
+  tcat(&v->file, "%s = ", name);
+  tquote(&v->file, base);
+  tcat(&v->file, "\n");
+  tcat(&v->job, "; %s = ", name);
+  tquote(&v->job, tmp);
 }
 
 static int join(char *buf, size_t len, const char *dir, const char *name,
@@ -122,6 +116,154 @@ static int close_table(FILE *out, const char *tmp, lsph_error *e) {
   int bad = ferror(out);
   if (fclose(out) || bad) return lsph_fail(e, LSPH_EIO, "%s: write failed", tmp);
   return LSPH_OK;
+}
+
+/* Write the variables file NAME_vars.gp and hand NAME.png to the plotter. */
+static int picture(const char *dir, const char *name, const char *script, plot_vars *v,
+                   lsph_plot_fn plot, void *ctx, post_products *p, lsph_error *e) {
+  char base[256], vars_base[256];
+  snprintf(base, sizeof base, "%s.png", name);
+  snprintf(vars_base, sizeof vars_base, "%s_vars.gp", name);
+  char path[4096];
+  const char *png, *tmp;
+  int st = join(path, sizeof path, dir, base, e);
+  if (!st) st = post_products_add(p, path, &png, e);
+  if (st) return st;
+  var_table(v, "out", base, png);
+  FILE *out;
+  if ((st = open_table(dir, vars_base, p, &tmp, &out, e))) return st;
+  fprintf(out,
+          "# The variables lsph-post set for its plot script %s (scripts/plots/,\n"
+          "# installed in share/lsph/plots/). To redraw %s from this folder:\n"
+          "#   gnuplot -e \"load '%s'\" /path/to/%s\n",
+          script, base, vars_base, script);
+  if (v->file.s) fputs(v->file.s, out);
+  if ((st = close_table(out, tmp, e))) return st;
+  text a = {0};
+  tcat(&a, "load ");
+  tquote(&a, tmp);
+  if (v->job.s) tcat(&a, "%s", v->job.s);
+  if (a.oom || v->file.oom || v->job.oom) {
+    free(a.s);
+    return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory for the plot's variables", path);
+  }
+  lsph_plot_job job = {script, a.s, png};
+  st = plot(ctx, &job, e);
+  free(a.s);
+  return st;
+}
+
+/* v rounded for a reader: whole numbers with spaced thousands below 1e7,
+ * else four significant digits. */
+static const char *human(char *buf, size_t len, double v) {
+  if (!isfinite(v)) {
+    snprintf(buf, len, "n/a");
+    return buf;
+  }
+  double a = fabs(v);
+  if (a < 1000.0) {
+    snprintf(buf, len, "%.3g", v);
+    return buf;
+  }
+  if (a >= 1e7) {
+    double mag = pow(10.0, floor(log10(a)) - 3.0);
+    v = round(v / mag) * mag;
+  }
+  char digits[64];
+  snprintf(digits, sizeof digits, "%.0f", fabs(v));
+  size_t nd = strlen(digits), k = 0;
+  if (v < 0 && k + 1 < len) buf[k++] = '-';
+  for (size_t i = 0; i < nd && k + 2 < len; i++) {
+    if (i > 0 && (nd - i) % 3 == 0) buf[k++] = ' ';
+    buf[k++] = digits[i];
+  }
+  buf[k] = '\0';
+  return buf;
+}
+
+/* Below this top particle speed (m/s) a run stopped by a cap is called
+ * "all but still" rather than "still moving": 1 cm/s, a centimetre a second
+ * being no motion a hazard map would show. */
+#define LSPH_PLOT_MOVING 0.01
+
+/* Why the run stopped, from /run's status and end_time and the last max
+ * speed of /run/series: "at rest at 56 s", "stopped at the 150 s cap, still
+ * moving at up to 2.5 m/s", ... */
+static void stop_text(const post_run *run, char *buf, size_t len) {
+  const char *st = run->run_status;
+  double te = run->end_time;
+  double v = run->max_speed && run->nseries ? run->max_speed[run->nseries - 1] : NAN;
+  char moving[96] = "";
+  if (isfinite(v) && v >= LSPH_PLOT_MOVING)
+    snprintf(moving, sizeof moving, ", still moving at up to %.2g m/s", v);
+  else if (isfinite(v))
+    snprintf(moving, sizeof moving, ", all but still (fastest particle %.2g m/s)", v);
+  else if (!isfinite(v))
+    snprintf(moving, sizeof moving, " (no series: speed unknown)");
+  if (!strcmp(st, "rest"))
+    snprintf(buf, len, "at rest at %.4g s", te);
+  else if (!strcmp(st, "max-time"))
+    snprintf(buf, len, "stopped at the %.4g s cap%s", isfinite(run->max_time) ? run->max_time : te,
+             moving);
+  else if (!strcmp(st, "completed"))
+    snprintf(buf, len, "stopped at the end time asked for, %.4g s%s", te, moving);
+  else if (!strcmp(st, "max-steps"))
+    snprintf(buf, len, "stopped at the step cap at %.4g s%s", te, moving);
+  else if (!strcmp(st, "checkpoint"))
+    snprintf(buf, len, "interrupted at %.4g s (a checkpoint)%s", te, moving);
+  else if (!*st)
+    snprintf(buf, len, "the run file says not why it stopped (no /run status)");
+  else
+    snprintf(buf, len, "stopped by a guard at %.4g s: %.80s", te, st);
+}
+
+/* "deposit at t = 150 s: <why the run stopped>", or for a snapshot
+ * (--at) the state's time and then the run's end. */
+static void title_text(const post_run *run, const char *what, char *buf, size_t len) {
+  char why[256];
+  stop_text(run, why, sizeof why);
+  if (!strcmp(run->state_name, "final"))
+    snprintf(buf, len, "%s at t = %.4g s, the run's end: %s", what, run->state_time, why);
+  else
+    snprintf(buf, len, "%s at t = %.4g s (%s; the run went on: %s)", what, run->state_time,
+             run->state_name, why);
+}
+
+/* The CRS's name and its authority code when the WKT carries one. */
+static void crs_text(const char *wkt, char *buf, size_t len) {
+  if (!wkt || !*wkt) {
+    snprintf(buf, len, "CRS: none in the run file");
+    return;
+  }
+  OGRSpatialReferenceH h = OSRNewSpatialReference(NULL);
+  char *w = (char *)wkt;
+  if (!h || OSRImportFromWkt(h, &w) != OGRERR_NONE) {
+    snprintf(buf, len, "CRS: unreadable WKT in the run file");
+  } else {
+    const char *name = OSRGetName(h);
+    const char *an = OSRGetAuthorityName(h, NULL), *ac = OSRGetAuthorityCode(h, NULL);
+    if (an && ac)
+      snprintf(buf, len, "CRS: %s (%s:%s)", name ? name : "unnamed", an, ac);
+    else
+      snprintf(buf, len, "CRS: %s (no EPSG code in the file)", name ? name : "unnamed");
+  }
+  if (h) OSRDestroySpatialReference(h);
+}
+
+/* The direction travel is measured along, as an azimuth. */
+static void travel_text(const post_run *run, char *buf, size_t len) {
+  double dx = run->travel_dir[0], dy = run->travel_dir[1];
+  if (!isfinite(dx) || !isfinite(dy) || (dx == 0.0 && dy == 0.0)) {
+    snprintf(buf, len, "along the solver's travel direction (not recorded in this file)");
+    return;
+  }
+  double az = atan2(dx, dy) * 180.0 / M_PI;
+  if (az < 0) az += 360.0;
+  static const char *names[] = {"N", "NE", "E", "SE", "S", "SW", "W", "NW"};
+  snprintf(buf, len,
+           "along azimuth %.0f° (%s, clockwise from grid north): the downhill direction "
+           "under the mass at the start, kept fixed",
+           az, names[(int)floor(fmod(az + 22.5, 360.0) / 45.0) % 8]);
 }
 
 static double col(const double *v, size_t i, double base) {
@@ -199,47 +341,88 @@ static double *hillshade(const lsph_grid *g, lsph_error *e) {
   return shade;
 }
 
-/* 3D: the map (hillshade and thickness, at most ~500 cells a side) and the
- * outline rings (CRS coordinates, a blank line between rings). */
-static int write_map(const post_run *run, const post_deposit *d, const post_outline *o,
-                     const char *dir, post_products *p, const char **map_tmp,
-                     const char **outline_tmp, lsph_error *e) {
+/* The map's window in cells: every particle of the initial mass and of the
+ * state, with a margin of a sixth of its size (at least 3 cells), clipped to
+ * the grid. */
+typedef struct window {
+  int c0, c1, r0, r1; /* inclusive */
+} window;
+
+static void bbox_add(const lsph_fluid *f, double ox, double oy, double *b) {
+  for (size_t i = 0; i < f->n; i++) {
+    double x = f->x[i] + ox, y = f->y[i] + oy;
+    if (x < b[0]) b[0] = x;
+    if (x > b[1]) b[1] = x;
+    if (y < b[2]) b[2] = y;
+    if (y > b[3]) b[3] = y;
+  }
+}
+
+static window map_window(const post_run *run) {
   const lsph_grid *g = &run->grid;
-  double *shade = hillshade(g, e);
-  if (!shade) return e ? e->code : LSPH_EDATA;
-  int big = g->nx > g->ny ? g->nx : g->ny;
+  window w = {0, g->nx - 1, 0, g->ny - 1};
+  double b[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+  bbox_add(&run->initial, run->meta.origin[0], run->meta.origin[1], b);
+  bbox_add(&run->state, run->meta.origin[0], run->meta.origin[1], b);
+  if (!(b[0] <= b[1] && b[2] <= b[3])) return w;
+  double mx = (b[1] - b[0]) / 6.0, my = (b[3] - b[2]) / 6.0;
+  double m = mx > my ? mx : my;
+  if (m < 3.0 * g->gt[1]) m = 3.0 * g->gt[1];
+  double c0 = floor((b[0] - m - g->gt[0]) / g->gt[1]);
+  double c1 = floor((b[1] + m - g->gt[0]) / g->gt[1]);
+  double r0 = floor((b[3] + m - g->gt[3]) / g->gt[5]);
+  double r1 = floor((b[2] - m - g->gt[3]) / g->gt[5]);
+  w.c0 = c0 > 0 ? (int)c0 : 0;
+  w.c1 = c1 < g->nx - 1 ? (int)c1 : g->nx - 1;
+  w.r0 = r0 > 0 ? (int)r0 : 0;
+  w.r1 = r1 < g->ny - 1 ? (int)r1 : g->ny - 1;
+  if (w.c0 > w.c1 || w.r0 > w.r1) w = (window){0, g->nx - 1, 0, g->ny - 1};
+  return w;
+}
+
+/* The map (hillshade and thickness) over the window, at most ~500 cells a
+ * side, a blank line after each row. */
+static int write_map(const post_run *run, const post_deposit *d, const window *w,
+                     const double *shade, const char *dir, post_products *p,
+                     const char **tmp, lsph_error *e) {
+  const lsph_grid *g = &run->grid;
+  int nx = w->c1 - w->c0 + 1, ny = w->r1 - w->r0 + 1;
+  int big = nx > ny ? nx : ny;
   int k = big > 500 ? (big + 499) / 500 : 1;
   FILE *out;
-  int st = open_table(dir, "deposit_map.tsv", p, map_tmp, &out, e);
-  if (st) {
-    free(shade);
-    return st;
-  }
+  int st = open_table(dir, "deposit_map.tsv", p, tmp, &out, e);
+  if (st) return st;
   fprintf(out, "# x\ty\thillshade\tthickness_m (NaN: none)\n");
-  for (int r = 0; r + k <= g->ny || r == 0; r += k) {
-    for (int c = 0; c + k <= g->nx || c == 0; c += k) {
+  for (int r = w->r0; r + k <= w->r1 + 1 || r == w->r0; r += k) {
+    for (int c = w->c0; c + k <= w->c1 + 1 || c == w->c0; c += k) {
       double tmax = 0.0;
-      for (int rr = r; rr < r + k && rr < g->ny; rr++)
-        for (int cc = c; cc < c + k && cc < g->nx; cc++) {
+      for (int rr = r; rr < r + k && rr <= w->r1; rr++)
+        for (int cc = c; cc < c + k && cc <= w->c1; cc++) {
           double t = d->thickness.z[(size_t)rr * g->nx + cc];
           if (t > tmax) tmax = t;
         }
       double x = g->gt[0] + (c + 0.5 * k) * g->gt[1];
       double y = g->gt[3] + (r + 0.5 * k) * g->gt[5];
-      double s = shade[(size_t)(r + k / 2 < g->ny ? r + k / 2 : r) * g->nx +
-                       (c + k / 2 < g->nx ? c + k / 2 : c)];
+      double s = shade[(size_t)(r + k / 2 <= w->r1 ? r + k / 2 : r) * g->nx +
+                       (c + k / 2 <= w->c1 ? c + k / 2 : c)];
       fprintf(out, "%.10g\t%.10g\t%.4g\t%.6g\n", x, y, s, tmax > 0.0 ? tmax : NAN);
     }
     fputc('\n', out);
   }
-  free(shade);
-  if ((st = close_table(out, *map_tmp, e))) return st;
+  return close_table(out, *tmp, e);
+}
 
-  if ((st = open_table(dir, "outline.tsv", p, outline_tmp, &out, e))) return st;
-  fprintf(out, "# x\ty (deposit outline rings, closed, blank line between rings)\n");
-  const double ox = run->meta.origin[0], oy = run->meta.origin[1];
-  for (size_t i = 0; i < o->polygons.n; i++) {
-    const lsph_polygon *pg = &o->polygons.p[i];
+/* Polygon rings as a table (CRS coordinates, closed, a blank line between
+ * rings; one NaN row when there is none, so that the plot has a file). */
+static int write_rings(const lsph_polygons *pl, double ox, double oy, const char *what,
+                       const char *dir, const char *name, post_products *p,
+                       const char **tmp, lsph_error *e) {
+  FILE *out;
+  int st = open_table(dir, name, p, tmp, &out, e);
+  if (st) return st;
+  fprintf(out, "# x\ty (%s rings, closed, blank line between rings)\n", what);
+  for (size_t i = 0; i < pl->n; i++) {
+    const lsph_polygon *pg = &pl->p[i];
     for (size_t rg = 0; rg < pg->nrings; rg++) {
       size_t a = pg->ring_start[rg], b = pg->ring_start[rg + 1];
       for (size_t j = a; j <= b && b > a; j++) {
@@ -249,15 +432,102 @@ static int write_map(const post_run *run, const post_deposit *d, const post_outl
       fputc('\n', out);
     }
   }
-  if (o->polygons.n == 0) fprintf(out, "NaN\tNaN\n");
-  return close_table(out, *outline_tmp, e);
+  if (pl->n == 0) fprintf(out, "NaN\tNaN\n");
+  return close_table(out, *tmp, e);
+}
+
+/* A round length for the scale bar, about a fifth of the map's width. */
+static double scale_length(double width) {
+  double x = width / 5.0;
+  if (!(x > 0)) return 1.0;
+  double p = pow(10.0, floor(log10(x)));
+  return x >= 5 * p ? 5 * p : x >= 2 * p ? 2 * p : p;
+}
+
+/* 3D: the deposit over a hillshade, the deposit outline and the release's
+ * footprint (the initial mass: the run file keeps no release polygon),
+ * with the figures, the CRS, a scale bar and a north arrow. */
+static int deposit_map(const post_run *run, const post_deposit *d, const post_outline *o,
+                       const lsph_report *r, const char *dir, lsph_plot_fn plot,
+                       void *ctx, post_products *p, lsph_error *e) {
+  const lsph_grid *g = &run->grid;
+  const double ox = run->meta.origin[0], oy = run->meta.origin[1];
+  window w = map_window(run);
+  double *shade = hillshade(g, e);
+  if (!shade) return e ? e->code : LSPH_EDATA;
+  const char *t_map, *t_outline, *t_release;
+  int st = write_map(run, d, &w, shade, dir, p, &t_map, e);
+  free(shade);
+  if (st) return st;
+  if ((st = write_rings(&o->polygons, ox, oy, "deposit outline", dir, "outline.tsv", p,
+                        &t_outline, e)))
+    return st;
+  /* the release: the alpha shape of the initial mass's particles */
+  const lsph_fluid *f0 = &run->initial;
+  lsph_polygons rel = {0};
+  double rel_area = 0.0;
+  st = lsph_cgal_alpha_outline(f0->x, f0->y, f0->n, r->alpha_radius_m, &rel, &rel_area, e);
+  if (!st)
+    st = write_rings(&rel, ox, oy, "release footprint: the initial mass", dir,
+                     "release.tsv", p, &t_release, e);
+  lsph_polygons_free(&rel);
+  if (st) return st;
+
+  char a1[64], a2[64], a3[64], a4[64], a5[64], buf[512];
+  plot_vars v = {0};
+  var_table(&v, "map", "deposit_map.tsv", t_map);
+  var_table(&v, "outline", "outline.tsv", t_outline);
+  var_table(&v, "release", "release.tsv", t_release);
+  title_text(run, "Deposit", buf, sizeof buf);
+  var_str(&v, "title_text", "%s", buf);
+  var_str(&v, "figures_text",
+          "deposit area %s m² (grid cells ≥ %.3g m thick) · outline area %s m² (alpha "
+          "shape) · volume %s m³ (of %s m³ released)",
+          human(a1, sizeof a1, r->deposit_area_m2), r->min_thickness_m,
+          human(a2, sizeof a2, r->outline_area_m2), human(a3, sizeof a3, r->deposit_volume_m3),
+          human(a4, sizeof a4, r->source_volume_m3));
+  var_str(&v, "outline_key", "deposit outline (alpha shape): %s m², the particles on cells ≥ %.3g m",
+          human(a5, sizeof a5, r->outline_area_m2), r->min_thickness_m);
+  var_str(&v, "release_key", "release: footprint of the initial mass (t = 0), %s m²",
+          human(a1, sizeof a1, rel_area));
+  var_str(&v, "shade_key", "terrain: hillshade of the DEM");
+  var_str(&v, "note1_text",
+          "Thickness: each particle's volume spread over a %.3g m square, binned on the "
+          "DEM's %.3g m cells. Volume: the particles on the cells ≥ %.3g m.",
+          r->spacing_m, g->gt[1], r->min_thickness_m);
+  var_str(&v, "note2_text",
+          "Outline: alpha shape (radius %.3g m) of the particles on cells ≥ %.3g m thick "
+          "(--min-thickness); it runs through particle centres.",
+          r->alpha_radius_m, r->min_thickness_m);
+  var_str(&v, "note3_text",
+          "Release: alpha shape of the particles at t = 0 (the run file keeps no release "
+          "polygon). Hillshade of the DEM: GDAL, sun from the NW at 45°.");
+  crs_text(run->meta.crs_wkt, buf, sizeof buf);
+  var_str(&v, "crs_text", "%s", buf);
+  /* the scale bar sits at the lower left, a twentieth in from the edges */
+  double xmin = g->gt[0] + w.c0 * g->gt[1], xmax = g->gt[0] + (w.c1 + 1) * g->gt[1];
+  double ymax = g->gt[3] + w.r0 * g->gt[5], ymin = g->gt[3] + (w.r1 + 1) * g->gt[5];
+  double L = scale_length(xmax - xmin);
+  var_num(&v, "scale_m", L);
+  var_num(&v, "scale_x", xmin + 0.05 * (xmax - xmin));
+  var_num(&v, "scale_y", ymin + 0.05 * (ymax - ymin));
+  if (L >= 1000.0)
+    var_str(&v, "scale_label", "%g km", L / 1000.0);
+  else
+    var_str(&v, "scale_label", "%g m", L);
+  var_str(&v, "north_text", "grid north");
+  st = picture(dir, "deposit", "deposit.gp", &v, plot, ctx, p, e);
+  vars_free(&v);
+  return st;
 }
 
 /* 2D: terrain and deposit surface along the profile. */
-static int write_profile(const post_run *run, const post_deposit *d, const char *dir,
-                         post_products *p, const char **tmp, lsph_error *e) {
+static int deposit_profile(const post_run *run, const post_deposit *d, const lsph_report *r,
+                           const char *dir, lsph_plot_fn plot, void *ctx, post_products *p,
+                           lsph_error *e) {
   FILE *out;
-  int st = open_table(dir, "deposit_profile.tsv", p, tmp, &out, e);
+  const char *tmp;
+  int st = open_table(dir, "deposit_profile.tsv", p, &tmp, &out, e);
   if (st) return st;
   fprintf(out, "# s_m\tterrain_z_m\tdeposit_top_z_m (NaN: none)\tthickness_m\n");
   for (size_t i = 0; i < run->nprofile; i++) {
@@ -265,71 +535,72 @@ static int write_profile(const post_run *run, const post_deposit *d, const char 
     fprintf(out, "%.9g\t%.9g\t%.9g\t%.9g\n", run->prof_s[i], run->prof_z[i],
             t > 0.0 ? run->prof_z[i] + t : NAN, t);
   }
-  return close_table(out, *tmp, e);
-}
-
-static int plot(const char *gnuplot, const char *scripts, const char *script,
-                const char *assignments, const char *dir, const char *png,
-                post_products *p, lsph_error *e) {
-  char path[4096], sc[4096], all[16384], q[4200], logpath[4200];
-  const char *tmp;
-  int st = join(sc, sizeof sc, scripts, script, e);
-  if (st) return st;
-  if (access(sc, R_OK))
-    return lsph_fail(e, LSPH_EIO, "%s: plot script missing (set LSPH_PLOT_SCRIPTS?)", sc);
-  if ((st = join(path, sizeof path, dir, png, e))) return st;
-  if ((st = post_products_add(p, path, &tmp, e))) return st;
-  gp_quote(q, sizeof q, tmp);
-  snprintf(all, sizeof all, "%s out=%s;", assignments, q);
-  snprintf(logpath, sizeof logpath, "%s/.gnuplot-%ld.log", dir, (long)getpid());
-  return run_gnuplot(gnuplot, all, sc, logpath, e);
+  if ((st = close_table(out, tmp, e))) return st;
+  char a1[64], a2[64], a3[64], buf[512];
+  plot_vars v = {0};
+  var_table(&v, "profile", "deposit_profile.tsv", tmp);
+  title_text(run, "Deposit", buf, sizeof buf);
+  var_str(&v, "title_text", "%s", buf);
+  var_str(&v, "figures_text",
+          "deposit length %s m (profile bins ≥ %.3g m thick) · volume %s m² per metre of "
+          "width (of %s m² released)",
+          human(a1, sizeof a1, r->deposit_area_m2), r->min_thickness_m,
+          human(a2, sizeof a2, r->deposit_volume_m3), human(a3, sizeof a3, r->source_volume_m3));
+  st = picture(dir, "deposit", "profile.gp", &v, plot, ctx, p, e);
+  vars_free(&v);
+  return st;
 }
 
 int post_write_plots(const post_run *run, const post_deposit *d, const post_outline *o,
-                     const lsph_report *r, const char *dir, const char *scripts,
-                     post_products *p, const lsph_log *lg, lsph_error *e) {
-  char gnuplot[4096];
-  int st = post_find_gnuplot(gnuplot, sizeof gnuplot, e);
-  if (st || (st = post_products_dir(p, dir, e))) return st;
-  scripts = scripts_dir(scripts);
-  char a[8192], q1[4200], q2[4200];
-  const char *t1, *t2;
-  if (run->meta.dim == 3) {
-    if ((st = write_map(run, d, o, dir, p, &t1, &t2, e))) return st;
-    gp_quote(q1, sizeof q1, t1);
-    gp_quote(q2, sizeof q2, t2);
-    snprintf(a, sizeof a,
-             "map=%s; outline=%s; title_text='deposit at t = %.4g s: %.4g m^2, %.4g m^3';",
-             q1, q2, r->state_time_s, r->deposit_area_m2, r->deposit_volume_m3);
-    if ((st = plot(gnuplot, scripts, "deposit.gp", a, dir, "deposit.png", p, e)))
-      return st;
-  } else {
-    if ((st = write_profile(run, d, dir, p, &t1, e))) return st;
-    gp_quote(q1, sizeof q1, t1);
-    snprintf(a, sizeof a,
-             "profile=%s; title_text='deposit at t = %.4g s: %.4g m long, %.4g m^2';", q1,
-             r->state_time_s, r->deposit_area_m2, r->deposit_volume_m3);
-    if ((st = plot(gnuplot, scripts, "profile.gp", a, dir, "deposit.png", p, e)))
-      return st;
-  }
+                     const lsph_report *r, const char *dir, lsph_plot_fn plot,
+                     void *ctx, post_products *p, const lsph_log *lg, lsph_error *e) {
+  int st = post_products_dir(p, dir, e);
+  if (st) return st;
+  st = run->meta.dim == 3 ? deposit_map(run, d, o, r, dir, plot, ctx, p, e)
+                          : deposit_profile(run, d, r, dir, plot, ctx, p, e);
+  if (st) return st;
   if (run->nseries < 2) {
     lsph_logf(lg, LSPH_LOG_WARN, "%s: no /run/series: no motion or energy plots",
               lsph_file_name(run->file));
     return LSPH_OK;
   }
-  char spath[4096];
+  char spath[4096], title[768], buf[512];
+  const char *t_series;
   if ((st = join(spath, sizeof spath, dir, "series.tsv", e)) ||
-      (st = post_write_series_table(run, spath, p, &t1, e)))
+      (st = post_write_series_table(run, spath, p, &t_series, e)))
     return st;
-  gp_quote(q1, sizeof q1, t1);
+  stop_text(run, buf, sizeof buf);
   if (run->front || run->rear) {
-    snprintf(a, sizeof a, "series=%s; has_front=%d; has_rear=%d;", q1, run->front != NULL,
-             run->rear != NULL);
-    if ((st = plot(gnuplot, scripts, "motion.gp", a, dir, "motion.png", p, e))) return st;
+    plot_vars v = {0};
+    var_table(&v, "series", "series.tsv", t_series);
+    var_num(&v, "has_front", run->front != NULL);
+    var_num(&v, "has_rear", run->rear != NULL);
+    snprintf(title, sizeof title, "Front and rear of the mass; the run: %s", buf);
+    var_str(&v, "title_text", "%s", title);
+    char dirtext[256];
+    travel_text(run, dirtext, sizeof dirtext);
+    var_str(&v, "travel_text", "Travel is measured %s (docs/solver.md).", dirtext);
+    var_str(&v, "travel_label", "travel since t = 0 (m)");
+    var_str(&v, "front_key", "front: the particle farthest along the direction");
+    var_str(&v, "rear_key",
+            "rear: the particle least far along it (below 0: behind, i.e. upslope of, "
+            "where the rear began)");
+    var_str(&v, "speed_label", "speed along the direction (m/s)");
+    var_str(&v, "front_speed_key", "front: mean of the particles within dp of it");
+    var_str(&v, "rear_speed_key", "rear: mean of the particles within dp of it (below 0: moving back)");
+    st = picture(dir, "motion", "motion.gp", &v, plot, ctx, p, e);
+    vars_free(&v);
+    if (st) return st;
   }
   if (run->ke) {
-    snprintf(a, sizeof a, "series=%s; has_speed=%d;", q1, run->max_speed != NULL);
-    if ((st = plot(gnuplot, scripts, "energy.gp", a, dir, "energy.png", p, e))) return st;
+    plot_vars v = {0};
+    var_table(&v, "series", "series.tsv", t_series);
+    var_num(&v, "has_speed", run->max_speed != NULL);
+    snprintf(title, sizeof title, "Kinetic energy of the mass; the run: %s", buf);
+    var_str(&v, "title_text", "%s", title);
+    st = picture(dir, "energy", "energy.gp", &v, plot, ctx, p, e);
+    vars_free(&v);
+    if (st) return st;
   }
   return LSPH_OK;
 }

@@ -97,11 +97,9 @@ int lsph_post_run(const char *input, const lsph_post_options *o, lsph_report *r,
     return lsph_fail(e, LSPH_EUSAGE,
                      "%s: unknown outline format (use .geojson, .json or .gpkg)",
                      o->outline_path);
-  if (o->plots_dir) {
-    char gp[4096];
-    int st = post_find_gnuplot(gp, sizeof gp, e);
-    if (st) return st;
-  }
+  if (o->plots_dir && !o->plot)
+    return lsph_fail(e, LSPH_EUSAGE, "%s: --plots needs a plotter (lsph_post_options.plot)",
+                     o->plots_dir);
   post_run run;
   int st = post_run_read(input, o->at_time, &run, lg, e);
   if (st) return st;
@@ -187,7 +185,7 @@ int lsph_post_run(const char *input, const lsph_post_options *o, lsph_report *r,
   }
   lsph_progress(lg, 0.7, "plots");
   if (o->plots_dir && (st = post_write_plots(&run, &dep, &outline, r, o->plots_dir,
-                                             o->plot_scripts, &products, lg, e)))
+                                             o->plot, o->plot_ctx, &products, lg, e)))
     goto done;
   r->plots_written = o->plots_dir != NULL;
   st = post_products_commit(&products, e);

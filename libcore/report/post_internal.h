@@ -32,6 +32,8 @@ typedef struct post_run {
   double *t, *ke, *max_speed, *front, *rear, *front_speed, *rear_speed;
   char run_status[128];
   double end_time;
+  double max_time;        /* /run@max_time: the cap of --until-rest (NaN: none) */
+  double travel_dir[3];   /* /run@travel_direction (NaN: none) */
   double terrain_held[2]; /* /run@terrain_held: particle-steps, steps (NaN: none) */
   double described_volume;
 } post_run;
@@ -107,16 +109,16 @@ int post_write_rasters(const post_run *run, const post_deposit *d, const char *d
 int post_write_outline(const post_run *run, const post_deposit *d,
                        const post_outline *o, const lsph_report *r,
                        const char *path, post_products *p, lsph_error *e);
-/* Full path of gnuplot on PATH into buf, or a failure naming the fix. */
-int post_find_gnuplot(char *buf, size_t len, lsph_error *e);
 /* The time series as a TSV table (time, kinetic energy, max speed, front and
  * rear travel and speed) at path, through the products' temporary names. */
 int post_write_series_table(const post_run *run, const char *path, post_products *p,
                             const char **tmp, lsph_error *e);
 
+/* The pictures' tables and variables files under dir, each picture drawn
+ * through plot (lsph_plot_job). */
 int post_write_plots(const post_run *run, const post_deposit *d,
                      const post_outline *o, const lsph_report *r, const char *dir,
-                     const char *scripts, post_products *p, const lsph_log *lg,
-                     lsph_error *e);
+                     lsph_plot_fn plot, void *plot_ctx, post_products *p,
+                     const lsph_log *lg, lsph_error *e);
 
 #endif

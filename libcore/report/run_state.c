@@ -186,6 +186,8 @@ int post_run_read(const char *input, double at_time, post_run *run,
   memset(run, 0, sizeof *run);
   run->described_volume = NAN;
   run->end_time = NAN;
+  run->max_time = NAN;
+  run->travel_dir[0] = run->travel_dir[1] = run->travel_dir[2] = NAN;
   int st = lsph_file_load(input, &run->file, e);
   if (st) return st;
   const char *name = lsph_file_name(run->file);
@@ -222,6 +224,13 @@ int post_run_read(const char *input, double at_time, post_run *run,
   }
   if (lsph_file_get_attr_f64(run->file, "/run", "end_time", 1, &run->end_time, &quiet))
     run->end_time = run->nseries ? run->t[run->nseries - 1] : NAN;
+  if (!lsph_file_has_attr(run->file, "/run", "max_time") ||
+      lsph_file_get_attr_f64(run->file, "/run", "max_time", 1, &run->max_time, &quiet))
+    run->max_time = NAN;
+  if (!lsph_file_has_attr(run->file, "/run", "travel_direction") ||
+      lsph_file_get_attr_f64(run->file, "/run", "travel_direction", 3, run->travel_dir,
+                             &quiet))
+    run->travel_dir[0] = run->travel_dir[1] = run->travel_dir[2] = NAN;
   if (!lsph_file_has_attr(run->file, "/run", "terrain_held") ||
       lsph_file_get_attr_f64(run->file, "/run", "terrain_held", 2, run->terrain_held, &quiet))
     run->terrain_held[0] = run->terrain_held[1] = NAN;

@@ -1,25 +1,57 @@
 # Deposit thickness over a hillshade of the terrain, with the deposit
-# outline. Run by lsph-post --plots, which sets:
+# outline, the release's footprint, the figures, the CRS, a scale bar and a
+# north arrow. Run by lsph-post --plots, which writes these variables to
+# deposit_vars.gp beside the picture (gnuplot -e "load 'deposit_vars.gp'"
+# this script redraws it from that folder):
 #   map      table: x, y, hillshade (0-255), thickness (m, NaN where none),
 #            a blank line after each grid row
-#   outline  table: x, y of the outline rings, a blank line between rings
+#   outline  table: x, y of the deposit outline rings, a blank line between
+#   release  table: the same for the release's footprint (the initial mass)
 #   out      the PNG to write
-#   title_text
-set terminal pngcairo size 1000,850 enhanced font ',10'
+#   title_text, figures_text   the title's two lines: the state and why the
+#            run stopped; the deposit's area and volume, each with its definition
+#   outline_key, release_key, shade_key   the key's entries
+#   note1_text, note2_text, note3_text   the footnote's lines (the definitions)
+#   crs_text                   the CRS's name and EPSG code
+#   scale_m, scale_x, scale_y, scale_label   the scale bar: length (m),
+#            left end (CRS coordinates), its label
+#   north_text                 what the north arrow points to
+set terminal pngcairo size 1100,1000 noenhanced font ',10'
 set output out
-set title title_text
+set title title_text."\n".figures_text font ',11'
 set size ratio -1
-set xlabel 'easting (m)'
+set xlabel 'easting (m)    '.crs_text
 set ylabel 'northing (m)'
 set format x '%.0f'
 set format y '%.0f'
 set xtics rotate by 30 right
 set cblabel 'deposit thickness (m)'
 set palette defined (0 '#fff7bc', 0.35 '#fec44f', 0.7 '#d95f0e', 1 '#7f2704')
-set key top right box opaque
+set key top right box opaque samplen 2
+set bmargin 8
+set label 1 note1_text at screen 0.02, screen 0.055 left font ',9'
+set label 2 note2_text at screen 0.02, screen 0.035 left font ',9'
+set label 6 note3_text at screen 0.02, screen 0.015 left font ',9'
+# the scale bar: a black bar over a white one, its length written above
+set object 1 rectangle from scale_x - 0.06 * scale_m, scale_y - 0.08 * scale_m \
+  to scale_x + 1.06 * scale_m, scale_y + 0.28 * scale_m front \
+  fillcolor rgb 'white' fillstyle solid 0.8 noborder
+set arrow 1 from scale_x, scale_y to scale_x + scale_m, scale_y nohead lw 4 lc rgb 'black' front
+set arrow 2 from scale_x, scale_y to scale_x, scale_y + 0.06 * scale_m nohead lw 2 front
+set arrow 3 from scale_x + scale_m, scale_y to scale_x + scale_m, scale_y + 0.06 * scale_m nohead lw 2 front
+set label 3 scale_label at scale_x + 0.5 * scale_m, scale_y + 0.16 * scale_m center front font ',11'
+# the north arrow (the map is north-up on the CRS's grid)
+set object 2 rectangle from graph 0.02, graph 0.79 to graph 0.11, graph 0.97 front \
+  fillcolor rgb 'white' fillstyle solid 0.8 noborder
+set arrow 4 from graph 0.065, graph 0.82 to graph 0.065, graph 0.92 head filled size \
+  screen 0.015, 25 lw 3 lc rgb 'black' front
+set label 4 'N' at graph 0.065, graph 0.945 center front font ',14'
+set label 5 north_text at graph 0.065, graph 0.805 center front font ',8'
 # NaN cells stay in the table as points (drawn empty): 'with image' needs
 # the whole regular grid, and skipping them as missing shears the picture
 set autoscale fix
 plot map using 1:2:3:3:3 with rgbimage notitle, \
-     map using 1:2:4 with image title 'thickness', \
-     outline using 1:2 with lines lw 1.5 lc rgb '#0050b0' title 'outline (alpha shape)'
+     map using 1:2:4 with image notitle, \
+     keyentry with boxes fillcolor rgb '#a0a0a0' fillstyle solid title shade_key, \
+     release using 1:2 with lines lw 2 dt 2 lc rgb '#006d2c' title release_key, \
+     outline using 1:2 with lines lw 1.5 lc rgb '#0050b0' title outline_key

@@ -1,10 +1,12 @@
-# A 2D run's deposit along the profile. Run by lsph-post --plots, which sets:
+# A 2D run's deposit along the profile. Run by lsph-post --plots, which
+# writes these variables to deposit_vars.gp beside the picture:
 #   profile  table: s, terrain z, deposit top z (NaN where none), thickness
 #   out      the PNG to write
-#   title_text
-set terminal pngcairo size 1000,500 enhanced font ',10'
+#   title_text, figures_text   the title's two lines: the state and why the
+#            run stopped; the deposit's length and volume with their definitions
+set terminal pngcairo size 1000,500 noenhanced font ',10'
 set output out
-set title title_text
+set title title_text."\n".figures_text
 set xlabel 'distance along the profile (m)'
 set ylabel 'elevation (m)'
 set key top right box opaque

@@ -4,6 +4,7 @@
 set -u
 POST="$LSPH_BUILD/tools/lsph-post"
 MAKE="$LSPH_BUILD/tests/test_report_post"
+SRC=$(cd "$(dirname "$0")/../.." && pwd)
 T=$(mktemp -d /tmp/lsph-post-cli-XXXXXX)
 trap 'rm -rf "$T"' EXIT
 fail=0
@@ -74,11 +75,84 @@ awk -F'\t' '!/^#/ { n++; if (NF != 8 || $8 < 0) bad = 1 } END { exit (bad || n <
   "$T/series.tsv" || bad "series rows have 8 columns and a mean speed"
 
 if command -v gnuplot >/dev/null; then
+  # the pictures (docs/post.md "--plots"): whole PNGs of the sizes the
+  # scripts ask for, and the labels libcore hands gnuplot (NAME_vars.gp),
+  # checked against the synthetic run's figures: status completed at 10 s,
+  # 80 m^2 of 2 m cells >= 0.5 m (dp/2), a 63 m^2 outline, 160 m^3
   expect_rc 0 "plots" "$POST" "$T/run.h5" -q --plots "$T/p"
-  for f in deposit.png motion.png energy.png series.tsv deposit_map.tsv; do
+  for f in deposit.png motion.png energy.png series.tsv deposit_map.tsv outline.tsv \
+           release.tsv deposit_vars.gp motion_vars.gp energy_vars.gp; do
     [ -s "$T/p/$f" ] || bad "plot product $f"
   done
-  head -c 8 "$T/p/deposit.png" | od -An -c | grep -q 'P   N   G' || bad "deposit.png is a PNG"
+  ls -a "$T/p" | grep -q '\.tmp' && bad "temporaries left in $T/p"
+  /usr/bin/python3 "$SRC/tests/cli/png_check.py" "$T/p/deposit.png:1100x1000" \
+    "$T/p/motion.png:1000x850" "$T/p/energy.png:900x500" && ok "three whole PNGs" ||
+    bad "PNGs (above)"
+  has() { # file, fixed text
+    grep -qF -- "$2" "$1" && ok "$(basename "$1"): $2" || bad "$(basename "$1") lacks: $2"
+  }
+  V=$T/p/deposit_vars.gp
+  has "$V" "title_text = 'Deposit at t = 10 s, the run''s end: stopped at the end time asked for, 10 s, all but still"
+  has "$V" "deposit area 80 m² (grid cells ≥ 0.5 m thick)"
+  has "$V" "outline area 63 m² (alpha shape)"
+  has "$V" "volume 160 m³ (of 160 m³ released)"
+  has "$V" "outline_key = 'deposit outline (alpha shape): 63 m², the particles on cells ≥ 0.5 m'"
+  has "$V" "(--min-thickness)"
+  has "$V" "release_key = 'release: footprint of the initial mass (t = 0)"
+  has "$V" "crs_text = 'CRS: WGS 84 / UTM zone 32N (EPSG:32632)'"
+  has "$V" "scale_label = '10 m'"
+  has "$V" "north_text = 'grid north'"
+  has "$T/p/motion_vars.gp" "rear: the particle least far along it (below 0: behind, i.e. upslope of, where the rear began)"
+  has "$T/p/motion_vars.gp" "not recorded in this file"
+  # the variables file redraws the picture from its folder alone
+  (cd "$T/p" && gnuplot -e "load 'deposit_vars.gp'; out='$T/redrawn.png'" \
+    "$SRC/scripts/plots/deposit.gp") 2>"$T/err" &&
+    /usr/bin/python3 "$SRC/tests/cli/png_check.py" "$T/redrawn.png:1100x1000" &&
+    ok "deposit_vars.gp redraws deposit.png" || bad "redraw from deposit_vars.gp: $(cat "$T/err")"
+  # the stop reason of a run stopped at its cap while moving, and of one at
+  # rest, and the travel direction, from the same run with /run's status,
+  # max_time, end_time, travel_direction and the last max_speed changed
+  # (h5py): azimuth atan2(0.6, -0.8) = 143.13 degrees, south-east
+  /usr/bin/python3 - "$T/run.h5" "$T/cap.h5" "$T/rest.h5" <<'PY' || bad "h5py edits"
+import shutil, sys, h5py, numpy as np
+src, cap, rest = sys.argv[1:]
+for path, status in ((cap, "max-time"), (rest, "rest")):
+    shutil.copy(src, path)
+    with h5py.File(path, "r+") as f:
+        r = f["/run"]
+        # NUL-terminated, as libcore writes it (its reader drops the last
+        # byte of a fixed-length string)
+        s = status.encode()
+        r.attrs.create("status", np.array(s, dtype="S%d" % (len(s) + 1)))
+        r.attrs["max_time"] = np.float64(10.0)
+        r.attrs["end_time"] = np.float64(10.02 if status == "max-time" else 9.5)
+        r.attrs["travel_direction"] = np.array([0.6, -0.8, 0.0])
+        f["/run/series/max_speed"][-1] = 2.5
+PY
+  expect_rc 0 "plots of a run at its cap" "$POST" "$T/cap.h5" -q --plots "$T/pc"
+  has "$T/pc/deposit_vars.gp" "the run''s end: stopped at the 10 s cap, still moving at up to 2.5 m/s'"
+  has "$T/pc/energy_vars.gp" "the run: stopped at the 10 s cap, still moving at up to 2.5 m/s'"
+  has "$T/pc/motion_vars.gp" "along azimuth 143° (SE, clockwise from grid north): the downhill direction under the mass at the start"
+  expect_rc 0 "plots of a run at rest" "$POST" "$T/rest.h5" -q --plots "$T/pr"
+  has "$T/pr/deposit_vars.gp" "the run''s end: at rest at 9.5 s'"
+  # a 2D run: the profile picture, its figures as lengths and areas
+  "$MAKE" --write-run "$T/run2d.h5" 2d || bad "cannot write the 2D run"
+  expect_rc 0 "plots of a 2D run" "$POST" "$T/run2d.h5" -q --plots "$T/p2d"
+  /usr/bin/python3 "$SRC/tests/cli/png_check.py" "$T/p2d/deposit.png:1000x500" ||
+    bad "2D deposit.png"
+  has "$T/p2d/deposit_vars.gp" "at rest at 8 s'"
+  has "$T/p2d/deposit_vars.gp" "m² per metre of width"
+  # a plot script that fails: one line naming the script and gnuplot's
+  # complaint, and no product left
+  mkdir -p "$T/gp" && cp "$SRC"/scripts/plots/*.gp "$T/gp/" && echo 'plot nosuchvar' >>"$T/gp/energy.gp"
+  LSPH_PLOT_SCRIPTS=$T/gp expect_rc 1 "a failing plot script" "$POST" "$T/run.h5" \
+    --plots "$T/pf" --rasters "$T/rf"
+  grep -q "energy.gp: gnuplot failed: .*undefined variable: nosuchvar" "$T/err" ||
+    bad "failing script message: $(cat "$T/err")"
+  [ -e "$T/pf" ] || [ -e "$T/rf" ] && bad "products left after a failed plot"
+  LSPH_PLOT_SCRIPTS=$T/none expect_rc 1 "no plot scripts" "$POST" "$T/run.h5" --plots "$T/pn"
+  grep -q "^post: $T/none/deposit.gp: plot script missing" "$T/err" ||
+    bad "missing scripts message: $(cat "$T/err")"
 fi
 PATH=/nonexistent expect_rc 1 "no gnuplot on PATH" "$POST" "$T/run.h5" --plots "$T/p2"
 grep -q 'gnuplot: not found on PATH' "$T/err" || bad "gnuplot message: $(cat "$T/err")"

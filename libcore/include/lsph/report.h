@@ -28,6 +28,21 @@
 extern "C" {
 #endif
 
+/* A picture post asks its caller to draw (lsph_post_options.plot): libcore
+ * writes the tables and a gnuplot variables file (NAME_vars.gp, beside the
+ * PNG: the labels, with the tables' final names, so that a user can redraw
+ * from DIR) and runs no program itself; the caller runs `gnuplot -e
+ * assignments SCRIPTS/script` (tools/post.c). */
+typedef struct lsph_plot_job {
+  const char *script;      /* "deposit.gp", "profile.gp", "motion.gp" or "energy.gp" */
+  const char *assignments; /* gnuplot statements (';'-separated, one line) that set
+                              every variable the script reads, out included */
+  const char *output;      /* the PNG to write (a temporary name) */
+} lsph_plot_job;
+
+/* Draws one picture; LSPH_OK or a failure set in e. */
+typedef int (*lsph_plot_fn)(void *ctx, const lsph_plot_job *job, lsph_error *e);
+
 typedef struct lsph_post_options {
   double at_time;        /* NAN: the final state; else the snapshot (or final
                             state) whose time is nearest */
@@ -36,10 +51,11 @@ typedef struct lsph_post_options {
   double rest_fraction;  /* rest when kinetic energy < this x its peak; <= 0: 0.01 */
   const char *rasters_dir;   /* NULL: no rasters */
   const char *outline_path;  /* NULL: no outline; .geojson/.json or .gpkg */
-  const char *plots_dir;     /* NULL: no plots */
+  const char *plots_dir;     /* NULL: no plots; else plot must be set */
   const char *series_path;   /* NULL: none; the time series as a TSV table */
   const char *observed_path; /* NULL: no comparison */
-  const char *plot_scripts;  /* folder of the *.gp scripts; NULL: default */
+  lsph_plot_fn plot;         /* draws the pictures of plots_dir */
+  void *plot_ctx;            /* passed to plot */
 } lsph_post_options;
 
 /* Defaults for every option (NaN at_time, no products). */
