@@ -200,21 +200,30 @@ static void stop_text(const post_run *run, char *buf, size_t len) {
     snprintf(moving, sizeof moving, ", all but still (fastest particle %.2g m/s)", v);
   else if (!isfinite(v))
     snprintf(moving, sizeof moving, " (no series: speed unknown)");
-  if (!strcmp(st, "rest"))
-    snprintf(buf, len, "at rest at %.4g s", te);
+  if (!strcmp(st, "rest")) {
+    char crit[64] = "";
+    if (isfinite(run->rest_fraction))
+      snprintf(crit, sizeof crit, "kinetic energy under %.3g%% of its peak",
+               100.0 * run->rest_fraction);
+    char fast[64] = "";
+    if (isfinite(v) && v >= LSPH_PLOT_MOVING)
+      snprintf(fast, sizeof fast, "%sfastest particle still %.2g m/s", *crit ? "; " : "", v);
+    snprintf(buf, len, "at rest at %.3g s%s%s%s%s", te, *crit || *fast ? " (" : "", crit, fast,
+             *crit || *fast ? ")" : "");
+  }
   else if (!strcmp(st, "max-time"))
-    snprintf(buf, len, "stopped at the %.4g s cap%s", isfinite(run->max_time) ? run->max_time : te,
+    snprintf(buf, len, "stopped at the %.3g s cap%s", isfinite(run->max_time) ? run->max_time : te,
              moving);
   else if (!strcmp(st, "completed"))
-    snprintf(buf, len, "stopped at the end time asked for, %.4g s%s", te, moving);
+    snprintf(buf, len, "stopped at the end time asked for, %.3g s%s", te, moving);
   else if (!strcmp(st, "max-steps"))
-    snprintf(buf, len, "stopped at the step cap at %.4g s%s", te, moving);
+    snprintf(buf, len, "stopped at the step cap at %.3g s%s", te, moving);
   else if (!strcmp(st, "checkpoint"))
-    snprintf(buf, len, "interrupted at %.4g s (a checkpoint)%s", te, moving);
+    snprintf(buf, len, "interrupted at %.3g s (a checkpoint)%s", te, moving);
   else if (!*st)
     snprintf(buf, len, "the run file says not why it stopped (no /run status)");
   else
-    snprintf(buf, len, "stopped by a guard at %.4g s: %.80s", te, st);
+    snprintf(buf, len, "stopped by a guard at %.3g s: %.80s", te, st);
 }
 
 /* "deposit at t = 150 s: <why the run stopped>", or for a snapshot
@@ -223,9 +232,9 @@ static void title_text(const post_run *run, const char *what, char *buf, size_t 
   char why[256];
   stop_text(run, why, sizeof why);
   if (!strcmp(run->state_name, "final"))
-    snprintf(buf, len, "%s at t = %.4g s, the run's end: %s", what, run->state_time, why);
+    snprintf(buf, len, "%s at t = %.3g s, the run's end: %s", what, run->state_time, why);
   else
-    snprintf(buf, len, "%s at t = %.4g s (%s; the run went on: %s)", what, run->state_time,
+    snprintf(buf, len, "%s at t = %.3g s (%s; the run went on: %s)", what, run->state_time,
              run->state_name, why);
 }
 
@@ -260,9 +269,7 @@ static void travel_text(const post_run *run, char *buf, size_t len) {
   double az = atan2(dx, dy) * 180.0 / M_PI;
   if (az < 0) az += 360.0;
   static const char *names[] = {"N", "NE", "E", "SE", "S", "SW", "W", "NW"};
-  snprintf(buf, len,
-           "along azimuth %.0f° (%s, clockwise from grid north): the downhill direction "
-           "under the mass at the start, kept fixed",
+  snprintf(buf, len, "along azimuth %.0f° (%s, clockwise from grid north)",
            az, names[(int)floor(fmod(az + 22.5, 360.0) / 45.0) % 8]);
 }
 
@@ -490,7 +497,7 @@ static int deposit_map(const post_run *run, const post_deposit *d, const post_ou
           human(a5, sizeof a5, r->outline_area_m2), r->min_thickness_m);
   var_str(&v, "release_key", "release: footprint of the initial mass (t = 0), %s m²",
           human(a1, sizeof a1, rel_area));
-  var_str(&v, "shade_key", "terrain: hillshade of the DEM");
+  var_str(&v, "shade_key", "terrain: hillshade of the DEM (white: none in the run file)");
   var_str(&v, "note1_text",
           "Thickness: each particle's volume spread over a %.3g m square, binned on the "
           "DEM's %.3g m cells. Volume: the particles on the cells ≥ %.3g m.",
@@ -508,6 +515,10 @@ static int deposit_map(const post_run *run, const post_deposit *d, const post_ou
   double xmin = g->gt[0] + w.c0 * g->gt[1], xmax = g->gt[0] + (w.c1 + 1) * g->gt[1];
   double ymax = g->gt[3] + w.r0 * g->gt[5], ymin = g->gt[3] + (w.r1 + 1) * g->gt[5];
   double L = scale_length(xmax - xmin);
+  /* the picture's height: the map's aspect on about 850 pixels of width,
+   * plus the title, axis labels and footnote (about 330 pixels) */
+  double hpx = 850.0 * (ymax - ymin) / (xmax - xmin) + 330.0;
+  var_num(&v, "png_height", round(hpx < 600.0 ? 600.0 : hpx > 1600.0 ? 1600.0 : hpx));
   var_num(&v, "scale_m", L);
   var_num(&v, "scale_x", xmin + 0.05 * (xmax - xmin));
   var_num(&v, "scale_y", ymin + 0.05 * (ymax - ymin));
@@ -579,12 +590,14 @@ int post_write_plots(const post_run *run, const post_deposit *d, const post_outl
     var_str(&v, "title_text", "%s", title);
     char dirtext[256];
     travel_text(run, dirtext, sizeof dirtext);
-    var_str(&v, "travel_text", "Travel is measured %s (docs/solver.md).", dirtext);
+    var_str(&v, "travel_text", "Travel and speed are measured %s:", dirtext);
+    var_str(&v, "travel_note",
+            "the downhill direction under the mass at the start, kept fixed (docs/solver.md)");
     var_str(&v, "travel_label", "travel since t = 0 (m)");
     var_str(&v, "front_key", "front: the particle farthest along the direction");
     var_str(&v, "rear_key",
-            "rear: the particle least far along it (below 0: behind, i.e. upslope of, "
-            "where the rear began)");
+            "rear: the particle least far along it (below 0: behind, i.e. upslope "
+            "of, where the rear began)");
     var_str(&v, "speed_label", "speed along the direction (m/s)");
     var_str(&v, "front_speed_key", "front: mean of the particles within dp of it");
     var_str(&v, "rear_speed_key", "rear: mean of the particles within dp of it (below 0: moving back)");

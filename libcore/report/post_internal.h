@@ -33,6 +33,7 @@ typedef struct post_run {
   char run_status[128];
   double end_time;
   double max_time;        /* /run@max_time: the cap of --until-rest (NaN: none) */
+  double rest_fraction;   /* /run@rest_fraction: its rest criterion (NaN: none) */
   double travel_dir[3];   /* /run@travel_direction (NaN: none) */
   double terrain_held[2]; /* /run@terrain_held: particle-steps, steps (NaN: none) */
   double described_volume;

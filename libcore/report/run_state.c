@@ -186,7 +186,7 @@ int post_run_read(const char *input, double at_time, post_run *run,
   memset(run, 0, sizeof *run);
   run->described_volume = NAN;
   run->end_time = NAN;
-  run->max_time = NAN;
+  run->max_time = run->rest_fraction = NAN;
   run->travel_dir[0] = run->travel_dir[1] = run->travel_dir[2] = NAN;
   int st = lsph_file_load(input, &run->file, e);
   if (st) return st;
@@ -227,6 +227,10 @@ int post_run_read(const char *input, double at_time, post_run *run,
   if (!lsph_file_has_attr(run->file, "/run", "max_time") ||
       lsph_file_get_attr_f64(run->file, "/run", "max_time", 1, &run->max_time, &quiet))
     run->max_time = NAN;
+  if (!lsph_file_has_attr(run->file, "/run", "rest_fraction") ||
+      lsph_file_get_attr_f64(run->file, "/run", "rest_fraction", 1, &run->rest_fraction,
+                             &quiet))
+    run->rest_fraction = NAN;
   if (!lsph_file_has_attr(run->file, "/run", "travel_direction") ||
       lsph_file_get_attr_f64(run->file, "/run", "travel_direction", 3, run->travel_dir,
                              &quiet))

@@ -16,7 +16,8 @@
 #   scale_m, scale_x, scale_y, scale_label   the scale bar: length (m),
 #            left end (CRS coordinates), its label
 #   north_text                 what the north arrow points to
-set terminal pngcairo size 1100,1000 noenhanced font ',10'
+#   png_height                 the picture's height (pixels; 1100 wide)
+set terminal pngcairo size 1100, png_height noenhanced font ',10'
 set output out
 set title title_text."\n".figures_text font ',11'
 set size ratio -1
@@ -29,9 +30,10 @@ set cblabel 'deposit thickness (m)'
 set palette defined (0 '#fff7bc', 0.35 '#fec44f', 0.7 '#d95f0e', 1 '#7f2704')
 set key top right box opaque samplen 2
 set bmargin 8
-set label 1 note1_text at screen 0.02, screen 0.055 left font ',9'
-set label 2 note2_text at screen 0.02, screen 0.035 left font ',9'
-set label 6 note3_text at screen 0.02, screen 0.015 left font ',9'
+# the footnote, 20 pixels a line from the bottom
+set label 1 note1_text at screen 0.02, screen 55.0 / png_height left font ',9'
+set label 2 note2_text at screen 0.02, screen 35.0 / png_height left font ',9'
+set label 6 note3_text at screen 0.02, screen 15.0 / png_height left font ',9'
 # the scale bar: a black bar over a white one, its length written above
 set object 1 rectangle from scale_x - 0.06 * scale_m, scale_y - 0.08 * scale_m \
   to scale_x + 1.06 * scale_m, scale_y + 0.28 * scale_m front \
@@ -50,7 +52,10 @@ set label 5 north_text at graph 0.065, graph 0.805 center front font ',8'
 # NaN cells stay in the table as points (drawn empty): 'with image' needs
 # the whole regular grid, and skipping them as missing shears the picture
 set autoscale fix
-plot map using 1:2:3:3:3 with rgbimage notitle, \
+# cells with no terrain (hillshade nan) drawn white; a nan column is
+# undefined before any expression sees it, so the text decides
+shade(c) = strcol(c) eq 'nan' ? 255 : column(c)
+plot map using 1:2:(shade(3)):(shade(3)):(shade(3)) with rgbimage notitle, \
      map using 1:2:4 with image notitle, \
      keyentry with boxes fillcolor rgb '#a0a0a0' fillstyle solid title shade_key, \
      release using 1:2 with lines lw 2 dt 2 lc rgb '#006d2c' title release_key, \

@@ -85,7 +85,11 @@ if command -v gnuplot >/dev/null; then
     [ -s "$T/p/$f" ] || bad "plot product $f"
   done
   ls -a "$T/p" | grep -q '\.tmp' && bad "temporaries left in $T/p"
-  /usr/bin/python3 "$SRC/tests/cli/png_check.py" "$T/p/deposit.png:1100x1000" \
+  # the map's height follows its aspect: 850 px of map width, plus 330 px
+  # of title, labels and footnote, within 600..1600
+  ph=$(sed -n 's/^png_height = //p' "$T/p/deposit_vars.gp")
+  [ -n "$ph" ] && [ "$ph" -ge 600 ] && [ "$ph" -le 1600 ] || bad "png_height '$ph'"
+  /usr/bin/python3 "$SRC/tests/cli/png_check.py" "$T/p/deposit.png:1100x${ph:-0}" \
     "$T/p/motion.png:1000x850" "$T/p/energy.png:900x500" && ok "three whole PNGs" ||
     bad "PNGs (above)"
   has() { # file, fixed text
@@ -107,7 +111,7 @@ if command -v gnuplot >/dev/null; then
   # the variables file redraws the picture from its folder alone
   (cd "$T/p" && gnuplot -e "load 'deposit_vars.gp'; out='$T/redrawn.png'" \
     "$SRC/scripts/plots/deposit.gp") 2>"$T/err" &&
-    /usr/bin/python3 "$SRC/tests/cli/png_check.py" "$T/redrawn.png:1100x1000" &&
+    /usr/bin/python3 "$SRC/tests/cli/png_check.py" "$T/redrawn.png:1100x${ph:-0}" &&
     ok "deposit_vars.gp redraws deposit.png" || bad "redraw from deposit_vars.gp: $(cat "$T/err")"
   # the stop reason of a run stopped at its cap while moving, and of one at
   # rest, and the travel direction, from the same run with /run's status,
@@ -132,15 +136,17 @@ PY
   expect_rc 0 "plots of a run at its cap" "$POST" "$T/cap.h5" -q --plots "$T/pc"
   has "$T/pc/deposit_vars.gp" "the run''s end: stopped at the 10 s cap, still moving at up to 2.5 m/s'"
   has "$T/pc/energy_vars.gp" "the run: stopped at the 10 s cap, still moving at up to 2.5 m/s'"
-  has "$T/pc/motion_vars.gp" "along azimuth 143° (SE, clockwise from grid north): the downhill direction under the mass at the start"
+  has "$T/pc/motion_vars.gp" "travel_text = 'Travel and speed are measured along azimuth 143° (SE, clockwise from grid north):'"
+  has "$T/pc/motion_vars.gp" "travel_note = 'the downhill direction under the mass at the start, kept fixed"
   expect_rc 0 "plots of a run at rest" "$POST" "$T/rest.h5" -q --plots "$T/pr"
-  has "$T/pr/deposit_vars.gp" "the run''s end: at rest at 9.5 s'"
+  has "$T/pr/deposit_vars.gp" "the run''s end: at rest at 9.5 s (fastest particle still 2.5 m/s)'"
   # a 2D run: the profile picture, its figures as lengths and areas
   "$MAKE" --write-run "$T/run2d.h5" 2d || bad "cannot write the 2D run"
   expect_rc 0 "plots of a 2D run" "$POST" "$T/run2d.h5" -q --plots "$T/p2d"
   /usr/bin/python3 "$SRC/tests/cli/png_check.py" "$T/p2d/deposit.png:1000x500" ||
     bad "2D deposit.png"
   has "$T/p2d/deposit_vars.gp" "at rest at 8 s'"
+  has "$T/p2d/deposit_vars.gp" "deposit length "
   has "$T/p2d/deposit_vars.gp" "m² per metre of width"
   # a plot script that fails: one line naming the script and gnuplot's
   # complaint, and no product left
