@@ -9,7 +9,6 @@
 #include <gdal_utils.h>
 #include <cpl_conv.h>
 #include <cpl_error.h>
-#include <ogr_srs_api.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -151,126 +150,6 @@ static int picture(const char *dir, const char *name, const char *script, plot_v
   st = plot(ctx, &job, e);
   free(a.s);
   return st;
-}
-
-/* v rounded for a reader: whole numbers with spaced thousands below 1e7,
- * else four significant digits. */
-static const char *human(char *buf, size_t len, double v) {
-  if (!isfinite(v)) {
-    snprintf(buf, len, "n/a");
-    return buf;
-  }
-  double a = fabs(v);
-  if (a < 1000.0) {
-    snprintf(buf, len, "%.3g", v);
-    return buf;
-  }
-  if (a >= 1e7) {
-    double mag = pow(10.0, floor(log10(a)) - 3.0);
-    v = round(v / mag) * mag;
-  }
-  char digits[64];
-  snprintf(digits, sizeof digits, "%.0f", fabs(v));
-  size_t nd = strlen(digits), k = 0;
-  if (v < 0 && k + 1 < len) buf[k++] = '-';
-  for (size_t i = 0; i < nd && k + 2 < len; i++) {
-    if (i > 0 && (nd - i) % 3 == 0) buf[k++] = ' ';
-    buf[k++] = digits[i];
-  }
-  buf[k] = '\0';
-  return buf;
-}
-
-/* Below this top particle speed (m/s) a run stopped by a cap is called
- * "all but still" rather than "still moving": 1 cm/s, a centimetre a second
- * being no motion a hazard map would show. */
-#define LSPH_PLOT_MOVING 0.01
-
-/* Why the run stopped, from /run's status and end_time and the last max
- * speed of /run/series: "at rest at 56 s", "stopped at the 150 s cap, still
- * moving at up to 2.5 m/s", ... */
-static void stop_text(const post_run *run, char *buf, size_t len) {
-  const char *st = run->run_status;
-  double te = run->end_time;
-  double v = run->max_speed && run->nseries ? run->max_speed[run->nseries - 1] : NAN;
-  char moving[96] = "";
-  if (isfinite(v) && v >= LSPH_PLOT_MOVING)
-    snprintf(moving, sizeof moving, ", still moving at up to %.2g m/s", v);
-  else if (isfinite(v))
-    snprintf(moving, sizeof moving, ", all but still (fastest particle %.2g m/s)", v);
-  else if (!isfinite(v))
-    snprintf(moving, sizeof moving, " (no series: speed unknown)");
-  if (!strcmp(st, "rest")) {
-    char crit[64] = "";
-    if (isfinite(run->rest_fraction))
-      snprintf(crit, sizeof crit, "kinetic energy under %.3g%% of its peak",
-               100.0 * run->rest_fraction);
-    char fast[64] = "";
-    if (isfinite(v) && v >= LSPH_PLOT_MOVING)
-      snprintf(fast, sizeof fast, "%sfastest particle still %.2g m/s", *crit ? "; " : "", v);
-    snprintf(buf, len, "at rest at %.3g s%s%s%s%s", te, *crit || *fast ? " (" : "", crit, fast,
-             *crit || *fast ? ")" : "");
-  }
-  else if (!strcmp(st, "max-time"))
-    snprintf(buf, len, "stopped at the %.3g s cap%s", isfinite(run->max_time) ? run->max_time : te,
-             moving);
-  else if (!strcmp(st, "completed"))
-    snprintf(buf, len, "stopped at the end time asked for, %.3g s%s", te, moving);
-  else if (!strcmp(st, "max-steps"))
-    snprintf(buf, len, "stopped at the step cap at %.3g s%s", te, moving);
-  else if (!strcmp(st, "checkpoint"))
-    snprintf(buf, len, "interrupted at %.3g s (a checkpoint)%s", te, moving);
-  else if (!*st)
-    snprintf(buf, len, "the run file says not why it stopped (no /run status)");
-  else
-    snprintf(buf, len, "stopped by a guard at %.3g s: %.80s", te, st);
-}
-
-/* "deposit at t = 150 s: <why the run stopped>", or for a snapshot
- * (--at) the state's time and then the run's end. */
-static void title_text(const post_run *run, const char *what, char *buf, size_t len) {
-  char why[256];
-  stop_text(run, why, sizeof why);
-  if (!strcmp(run->state_name, "final"))
-    snprintf(buf, len, "%s at t = %.3g s, the run's end: %s", what, run->state_time, why);
-  else
-    snprintf(buf, len, "%s at t = %.3g s (%s; the run went on: %s)", what, run->state_time,
-             run->state_name, why);
-}
-
-/* The CRS's name and its authority code when the WKT carries one. */
-static void crs_text(const char *wkt, char *buf, size_t len) {
-  if (!wkt || !*wkt) {
-    snprintf(buf, len, "CRS: none in the run file");
-    return;
-  }
-  OGRSpatialReferenceH h = OSRNewSpatialReference(NULL);
-  char *w = (char *)wkt;
-  if (!h || OSRImportFromWkt(h, &w) != OGRERR_NONE) {
-    snprintf(buf, len, "CRS: unreadable WKT in the run file");
-  } else {
-    const char *name = OSRGetName(h);
-    const char *an = OSRGetAuthorityName(h, NULL), *ac = OSRGetAuthorityCode(h, NULL);
-    if (an && ac)
-      snprintf(buf, len, "CRS: %s (%s:%s)", name ? name : "unnamed", an, ac);
-    else
-      snprintf(buf, len, "CRS: %s (no EPSG code in the file)", name ? name : "unnamed");
-  }
-  if (h) OSRDestroySpatialReference(h);
-}
-
-/* The direction travel is measured along, as an azimuth. */
-static void travel_text(const post_run *run, char *buf, size_t len) {
-  double dx = run->travel_dir[0], dy = run->travel_dir[1];
-  if (!isfinite(dx) || !isfinite(dy) || (dx == 0.0 && dy == 0.0)) {
-    snprintf(buf, len, "along the solver's travel direction (not recorded in this file)");
-    return;
-  }
-  double az = atan2(dx, dy) * 180.0 / M_PI;
-  if (az < 0) az += 360.0;
-  static const char *names[] = {"N", "NE", "E", "SE", "S", "SW", "W", "NW"};
-  snprintf(buf, len, "along azimuth %.0f° (%s, clockwise from grid north)",
-           az, names[(int)floor(fmod(az + 22.5, 360.0) / 45.0) % 8]);
 }
 
 static double col(const double *v, size_t i, double base) {
@@ -485,23 +364,25 @@ static int deposit_map(const post_run *run, const post_deposit *d, const post_ou
   var_table(&v, "map", "deposit_map.tsv", t_map);
   var_table(&v, "outline", "outline.tsv", t_outline);
   var_table(&v, "release", "release.tsv", t_release);
-  title_text(run, "Deposit", buf, sizeof buf);
+  post_plot_title_text(run, "Deposit", buf, sizeof buf);
   var_str(&v, "title_text", "%s", buf);
   var_str(&v, "figures_text",
           "deposit area %s m² (grid cells ≥ %.3g m thick) · outline area %s m² (alpha "
           "shape) · volume %s m³ (of %s m³ released)",
-          human(a1, sizeof a1, r->deposit_area_m2), r->min_thickness_m,
-          human(a2, sizeof a2, r->outline_area_m2), human(a3, sizeof a3, r->deposit_volume_m3),
-          human(a4, sizeof a4, r->source_volume_m3));
+          post_plot_human(a1, sizeof a1, r->deposit_area_m2), r->min_thickness_m,
+          post_plot_human(a2, sizeof a2, r->outline_area_m2), post_plot_human(a3, sizeof a3, r->deposit_volume_m3),
+          post_plot_human(a4, sizeof a4, r->source_volume_m3));
   var_str(&v, "outline_key", "deposit outline (alpha shape): %s m², the particles on cells ≥ %.3g m",
-          human(a5, sizeof a5, r->outline_area_m2), r->min_thickness_m);
+          post_plot_human(a5, sizeof a5, r->outline_area_m2), r->min_thickness_m);
   var_str(&v, "release_key", "release: footprint of the initial mass (t = 0), %s m²",
-          human(a1, sizeof a1, rel_area));
+          post_plot_human(a1, sizeof a1, rel_area));
   var_str(&v, "shade_key", "terrain: hillshade of the DEM (white: none in the run file)");
   var_str(&v, "note1_text",
           "Thickness: each particle's volume spread over a %.3g m square, binned on the "
-          "DEM's %.3g m cells. Volume: the particles on the cells ≥ %.3g m.",
-          r->spacing_m, g->gt[1], r->min_thickness_m);
+          "DEM's %.3g m cells. Volume: the particles on the cells ≥ %.3g m; %s m³ more "
+          "lie on thinner cells.",
+          r->spacing_m, g->gt[1], r->min_thickness_m,
+          post_plot_human(a5, sizeof a5, r->state_volume_m3 - r->deposit_volume_m3));
   var_str(&v, "note2_text",
           "Outline: alpha shape (radius %.3g m) of the particles on cells ≥ %.3g m thick "
           "(--min-thickness); it runs through particle centres.",
@@ -509,7 +390,7 @@ static int deposit_map(const post_run *run, const post_deposit *d, const post_ou
   var_str(&v, "note3_text",
           "Release: alpha shape of the particles at t = 0 (the run file keeps no release "
           "polygon). Hillshade of the DEM: GDAL, sun from the NW at 45°.");
-  crs_text(run->meta.crs_wkt, buf, sizeof buf);
+  post_plot_crs_text(run->meta.crs_wkt, buf, sizeof buf);
   var_str(&v, "crs_text", "%s", buf);
   /* the scale bar sits at the lower left, a twentieth in from the edges */
   double xmin = g->gt[0] + w.c0 * g->gt[1], xmax = g->gt[0] + (w.c1 + 1) * g->gt[1];
@@ -526,7 +407,10 @@ static int deposit_map(const post_run *run, const post_deposit *d, const post_ou
     var_str(&v, "scale_label", "%g km", L / 1000.0);
   else
     var_str(&v, "scale_label", "%g m", L);
+  post_plot_north_text(run->meta.crs_wkt, 0.5 * (xmin + xmax), 0.5 * (ymin + ymax), buf,
+                       sizeof buf);
   var_str(&v, "north_text", "grid north");
+  var_str(&v, "north_note", "%s", buf);
   st = picture(dir, "deposit", "deposit.gp", &v, plot, ctx, p, e);
   vars_free(&v);
   return st;
@@ -550,13 +434,13 @@ static int deposit_profile(const post_run *run, const post_deposit *d, const lsp
   char a1[64], a2[64], a3[64], buf[512];
   plot_vars v = {0};
   var_table(&v, "profile", "deposit_profile.tsv", tmp);
-  title_text(run, "Deposit", buf, sizeof buf);
+  post_plot_title_text(run, "Deposit", buf, sizeof buf);
   var_str(&v, "title_text", "%s", buf);
   var_str(&v, "figures_text",
           "deposit length %s m (profile bins ≥ %.3g m thick) · volume %s m² per metre of "
           "width (of %s m² released)",
-          human(a1, sizeof a1, r->deposit_area_m2), r->min_thickness_m,
-          human(a2, sizeof a2, r->deposit_volume_m3), human(a3, sizeof a3, r->source_volume_m3));
+          post_plot_human(a1, sizeof a1, r->deposit_area_m2), r->min_thickness_m,
+          post_plot_human(a2, sizeof a2, r->deposit_volume_m3), post_plot_human(a3, sizeof a3, r->source_volume_m3));
   st = picture(dir, "deposit", "profile.gp", &v, plot, ctx, p, e);
   vars_free(&v);
   return st;
@@ -580,7 +464,7 @@ int post_write_plots(const post_run *run, const post_deposit *d, const post_outl
   if ((st = join(spath, sizeof spath, dir, "series.tsv", e)) ||
       (st = post_write_series_table(run, spath, p, &t_series, e)))
     return st;
-  stop_text(run, buf, sizeof buf);
+  post_plot_stop_text(run, buf, sizeof buf);
   if (run->front || run->rear) {
     plot_vars v = {0};
     var_table(&v, "series", "series.tsv", t_series);
@@ -589,7 +473,7 @@ int post_write_plots(const post_run *run, const post_deposit *d, const post_outl
     snprintf(title, sizeof title, "Front and rear of the mass; the run: %s", buf);
     var_str(&v, "title_text", "%s", title);
     char dirtext[256];
-    travel_text(run, dirtext, sizeof dirtext);
+    post_plot_travel_text(run, dirtext, sizeof dirtext);
     var_str(&v, "travel_text", "Travel and speed are measured %s:", dirtext);
     var_str(&v, "travel_note",
             "the downhill direction under the mass at the start, kept fixed (docs/solver.md)");

@@ -115,6 +115,20 @@ int post_write_outline(const post_run *run, const post_deposit *d,
 int post_write_series_table(const post_run *run, const char *path, post_products *p,
                             const char **tmp, lsph_error *e);
 
+/* The words on the pictures (plot_text.c). human: v for a reader (whole
+ * numbers with spaced thousands below 1e7, else four significant digits);
+ * stop_text: why the run stopped ("at rest at 56 s (...)", "stopped at the
+ * 150 s cap, still moving at up to 2.5 m/s", ...); title_text: "WHAT at t =
+ * T s, the run's end: <stop_text>" (a snapshot says so); crs_text: "CRS:
+ * NAME (EPSG:CODE)"; travel_text: the travel direction as an azimuth. */
+const char *post_plot_human(char *buf, size_t len, double v);
+void post_plot_stop_text(const post_run *run, char *buf, size_t len);
+void post_plot_title_text(const post_run *run, const char *what, char *buf, size_t len);
+void post_plot_crs_text(const char *wkt, char *buf, size_t len);
+void post_plot_travel_text(const post_run *run, char *buf, size_t len);
+/* "grid north (true north 1.7° W of it)" at CRS point (x, y). */
+void post_plot_north_text(const char *wkt, double x, double y, char *buf, size_t len);
+
 /* The pictures' tables and variables files under dir, each picture drawn
  * through plot (lsph_plot_job). */
 int post_write_plots(const post_run *run, const post_deposit *d,

@@ -15,7 +15,8 @@
 #   crs_text                   the CRS's name and EPSG code
 #   scale_m, scale_x, scale_y, scale_label   the scale bar: length (m),
 #            left end (CRS coordinates), its label
-#   north_text                 what the north arrow points to
+#   north_text, north_note     what the north arrow points to, and where
+#            true north lies from it
 #   png_height                 the picture's height (pixels; 1100 wide)
 set terminal pngcairo size 1100, png_height noenhanced font ',10'
 set output out
@@ -43,12 +44,13 @@ set arrow 2 from scale_x, scale_y to scale_x, scale_y + 0.06 * scale_m nohead lw
 set arrow 3 from scale_x + scale_m, scale_y to scale_x + scale_m, scale_y + 0.06 * scale_m nohead lw 2 front
 set label 3 scale_label at scale_x + 0.5 * scale_m, scale_y + 0.16 * scale_m center front font ',11'
 # the north arrow (the map is north-up on the CRS's grid)
-set object 2 rectangle from graph 0.02, graph 0.79 to graph 0.11, graph 0.97 front \
+set object 2 rectangle from graph 0.015, graph 0.765 to graph 0.115, graph 0.97 front \
   fillcolor rgb 'white' fillstyle solid 0.8 noborder
 set arrow 4 from graph 0.065, graph 0.82 to graph 0.065, graph 0.92 head filled size \
   screen 0.015, 25 lw 3 lc rgb 'black' front
 set label 4 'N' at graph 0.065, graph 0.945 center front font ',14'
 set label 5 north_text at graph 0.065, graph 0.805 center front font ',8'
+set label 7 north_note at graph 0.065, graph 0.78 center front font ',8'
 # NaN cells stay in the table as points (drawn empty): 'with image' needs
 # the whole regular grid, and skipping them as missing shears the picture
 set autoscale fix

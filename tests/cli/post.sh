@@ -106,6 +106,9 @@ if command -v gnuplot >/dev/null; then
   has "$V" "crs_text = 'CRS: WGS 84 / UTM zone 32N (EPSG:32632)'"
   has "$V" "scale_label = '10 m'"
   has "$V" "north_text = 'grid north'"
+  # the plane lies at UTM 32N's central meridian (easting 500 000 m): true
+  # north is grid north there (the convergence, (lon - lon0) sin(lat), is 0)
+  has "$V" "north_note = '= true north'"
   has "$T/p/motion_vars.gp" "rear: the particle least far along it (below 0: behind, i.e. upslope of, where the rear began)"
   has "$T/p/motion_vars.gp" "not recorded in this file"
   # the variables file redraws the picture from its folder alone
@@ -159,6 +162,16 @@ PY
   LSPH_PLOT_SCRIPTS=$T/none expect_rc 1 "no plot scripts" "$POST" "$T/run.h5" --plots "$T/pn"
   grep -q "^post: $T/none/deposit.gp: plot script missing" "$T/err" ||
     bad "missing scripts message: $(cat "$T/err")"
+fi
+# the library runs no program (issue 22): liblsph imports none of the calls
+# that start one; lsph-post does (tools/post_plots.c)
+LIB="$LSPH_BUILD/libcore/liblsph.so"
+if [ -f "$LIB" ] && command -v nm >/dev/null; then
+  runs=$(nm -D --undefined-only "$LIB" | awk '{ print $NF }' |
+    grep -E '^(fork|vfork|clone|exec[lv]p?e?|execvpe|fexecve|posix_spawnp?|popen|system)(@|$)')
+  [ -z "$runs" ] && ok "liblsph starts no program" || bad "liblsph imports: $runs"
+  nm -D --undefined-only "$LSPH_BUILD/tools/lsph-post" | grep -qE ' fork(@|$)' ||
+    bad "lsph-post should fork gnuplot itself"
 fi
 PATH=/nonexistent expect_rc 1 "no gnuplot on PATH" "$POST" "$T/run.h5" --plots "$T/p2"
 grep -q 'gnuplot: not found on PATH' "$T/err" || bad "gnuplot message: $(cat "$T/err")"
