@@ -53,7 +53,7 @@ void post_plot_stop_text(const post_run *run, char *buf, size_t len) {
     snprintf(moving, sizeof moving, ", still moving at up to %.2g m/s", v);
   else if (isfinite(v))
     snprintf(moving, sizeof moving, ", all but still (fastest particle %.2g m/s)", v);
-  else if (!isfinite(v))
+  else
     snprintf(moving, sizeof moving, " (no series: speed unknown)");
   if (!strcmp(st, "rest")) {
     char crit[64] = "";
