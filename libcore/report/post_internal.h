@@ -32,6 +32,9 @@ typedef struct post_run {
   double *t, *ke, *max_speed, *front, *rear, *front_speed, *rear_speed;
   char run_status[128];
   double end_time;
+  double max_time;        /* /run@max_time: the cap of --until-rest (NaN: none) */
+  double rest_fraction;   /* /run@rest_fraction: its rest criterion (NaN: none) */
+  double travel_dir[3];   /* /run@travel_direction (NaN: none) */
   double terrain_held[2]; /* /run@terrain_held: particle-steps, steps (NaN: none) */
   double described_volume;
 } post_run;
@@ -107,16 +110,30 @@ int post_write_rasters(const post_run *run, const post_deposit *d, const char *d
 int post_write_outline(const post_run *run, const post_deposit *d,
                        const post_outline *o, const lsph_report *r,
                        const char *path, post_products *p, lsph_error *e);
-/* Full path of gnuplot on PATH into buf, or a failure naming the fix. */
-int post_find_gnuplot(char *buf, size_t len, lsph_error *e);
 /* The time series as a TSV table (time, kinetic energy, max speed, front and
  * rear travel and speed) at path, through the products' temporary names. */
 int post_write_series_table(const post_run *run, const char *path, post_products *p,
                             const char **tmp, lsph_error *e);
 
+/* The words on the pictures (plot_text.c). human: v for a reader (whole
+ * numbers with spaced thousands below 1e7, else four significant digits);
+ * stop_text: why the run stopped ("at rest at 56 s (...)", "stopped at the
+ * 150 s cap, still moving at up to 2.5 m/s", ...); title_text: "WHAT at t =
+ * T s, the run's end: <stop_text>" (a snapshot says so); crs_text: "CRS:
+ * NAME (EPSG:CODE)"; travel_text: the travel direction as an azimuth. */
+const char *post_plot_human(char *buf, size_t len, double v);
+void post_plot_stop_text(const post_run *run, char *buf, size_t len);
+void post_plot_title_text(const post_run *run, const char *what, char *buf, size_t len);
+void post_plot_crs_text(const char *wkt, char *buf, size_t len);
+void post_plot_travel_text(const post_run *run, char *buf, size_t len);
+/* "grid north (true north 1.7° W of it)" at CRS point (x, y). */
+void post_plot_north_text(const char *wkt, double x, double y, char *buf, size_t len);
+
+/* The pictures' tables and variables files under dir, each picture drawn
+ * through plot (lsph_plot_job). */
 int post_write_plots(const post_run *run, const post_deposit *d,
                      const post_outline *o, const lsph_report *r, const char *dir,
-                     const char *scripts, post_products *p, const lsph_log *lg,
-                     lsph_error *e);
+                     lsph_plot_fn plot, void *plot_ctx, post_products *p,
+                     const lsph_log *lg, lsph_error *e);
 
 #endif
