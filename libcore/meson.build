@@ -2,7 +2,7 @@
 # (io, terrain, source, sph, report) appends its files to lsph_sources; the
 # wings depend only on the ones listed before them.
 lsph_inc = include_directories('include')
-lsph_sources = files('status.c', 'checked.c', 'log.c', 'particles.c', 'grid.c', 'version.c',
+lsph_sources = files('status.c', 'checked.c', 'log.c', 'particles.c', 'grid.c', 'version.c', 'text.c',
   'keyvalue.c')
 lsph_cpp_sources = []
 

@@ -16,46 +16,16 @@
 #include <string.h>
 
 #include "lsph/cgal_shim.h"
+#include "lsph/text.h"
 #include "post_internal.h"
 
-/* Growing text; oom set on a failed allocation. */
-typedef struct text {
-  char *s;
-  size_t n, cap;
-  int oom;
-} text;
-
-static void tcat(text *t, const char *fmt, ...) {
-  if (t->oom) return;
-  va_list ap;
-  va_start(ap, fmt);
-  int need = vsnprintf(NULL, 0, fmt, ap);
-  va_end(ap);
-  if (need < 0) {
-    t->oom = 1;
-    return;
-  }
-  if (t->n + (size_t)need + 1 > t->cap) {
-    size_t cap = 2 * (t->n + (size_t)need + 1) + 256;
-    char *s = realloc(t->s, cap);
-    if (!s) {
-      t->oom = 1;
-      return;
-    }
-    t->s = s;
-    t->cap = cap;
-  }
-  va_start(ap, fmt);
-  vsnprintf(t->s + t->n, t->cap - t->n, fmt, ap);
-  va_end(ap);
-  t->n += (size_t)need;
-}
+typedef lsph_text text; /* lsph/text.h */
 
 /* A gnuplot string literal: single quotes, inner quotes doubled. */
 static void tquote(text *t, const char *s) {
-  tcat(t, "'");
-  for (; *s; s++) tcat(t, *s == '\'' ? "''" : "%c", *s);
-  tcat(t, "'");
+  lsph_text_printf(t, "'");
+  for (; *s; s++) lsph_text_printf(t, *s == '\'' ? "''" : "%c", *s);
+  lsph_text_printf(t, "'");
 }
 
 /* A picture's variables: the file's statements (tables by their names in
@@ -65,8 +35,8 @@ typedef struct plot_vars {
 } plot_vars;
 
 static void vars_free(plot_vars *v) {
-  free(v->file.s);
-  free(v->job.s);
+  lsph_text_free(&v->file);
+  lsph_text_free(&v->job);
   memset(v, 0, sizeof *v);
 }
 
@@ -76,20 +46,20 @@ static void var_str(plot_vars *v, const char *name, const char *fmt, ...) {
   va_start(ap, fmt);
   vsnprintf(buf, sizeof buf, fmt, ap);
   va_end(ap);
-  tcat(&v->file, "%s = ", name);
+  lsph_text_printf(&v->file, "%s = ", name);
   tquote(&v->file, buf);
-  tcat(&v->file, "\n");
+  lsph_text_printf(&v->file, "\n");
 }
 
 static void var_num(plot_vars *v, const char *name, double x) {
-  tcat(&v->file, "%s = %.10g\n", name, isfinite(x) ? x : 0.0);
+  lsph_text_printf(&v->file, "%s = %.10g\n", name, isfinite(x) ? x : 0.0);
 }
 
 static void var_table(plot_vars *v, const char *name, const char *base, const char *tmp) {
-  tcat(&v->file, "%s = ", name);
+  lsph_text_printf(&v->file, "%s = ", name);
   tquote(&v->file, base);
-  tcat(&v->file, "\n");
-  tcat(&v->job, "; %s = ", name);
+  lsph_text_printf(&v->file, "\n");
+  lsph_text_printf(&v->job, "; %s = ", name);
   tquote(&v->job, tmp);
 }
 
@@ -139,16 +109,16 @@ static int picture(const char *dir, const char *name, const char *script, plot_v
   if (v->file.s) fputs(v->file.s, out);
   if ((st = close_table(out, tmp, e))) return st;
   text a = {0};
-  tcat(&a, "load ");
+  lsph_text_printf(&a, "load ");
   tquote(&a, tmp);
-  if (v->job.s) tcat(&a, "%s", v->job.s);
-  if (a.oom || v->file.oom || v->job.oom) {
-    free(a.s);
+  if (v->job.s) lsph_text_printf(&a, "%s", v->job.s);
+  if (a.failed || v->file.failed || v->job.failed) {
+    lsph_text_free(&a);
     return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory for the plot's variables", path);
   }
   lsph_plot_job job = {script, a.s, png};
   st = plot(ctx, &job, e);
-  free(a.s);
+  lsph_text_free(&a);
   return st;
 }
 

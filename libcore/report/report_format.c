@@ -8,39 +8,9 @@
 #include <string.h>
 
 #include "lsph/report.h"
+#include "lsph/text.h"
 
-typedef struct text {
-  char *s;
-  size_t n, cap;
-  int bad;
-} text;
-
-static void put(text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void put(text *t, const char *fmt, ...) {
-  if (t->bad) return;
-  va_list ap;
-  for (;;) {
-    va_start(ap, fmt);
-    int k = vsnprintf(t->s + t->n, t->cap - t->n, fmt, ap);
-    va_end(ap);
-    if (k < 0) {
-      t->bad = 1;
-      return;
-    }
-    if (t->n + (size_t)k < t->cap) {
-      t->n += (size_t)k;
-      return;
-    }
-    size_t cap = 2 * t->cap + (size_t)k + 256;
-    char *s = realloc(t->s, cap);
-    if (!s) {
-      t->bad = 1;
-      return;
-    }
-    t->s = s;
-    t->cap = cap;
-  }
-}
+typedef lsph_text text; /* lsph/text.h */
 
 typedef struct fmt_ctx {
   text *t;
@@ -49,38 +19,38 @@ typedef struct fmt_ctx {
 
 static void num(fmt_ctx *c, const char *key, double v, const char *unit) {
   if (c->json) {
-    put(c->t, "%s\n  \"%s\": ", c->first ? "" : ",", key);
+    lsph_text_printf(c->t, "%s\n  \"%s\": ", c->first ? "" : ",", key);
     if (isfinite(v))
-      put(c->t, "%.10g", v);
+      lsph_text_printf(c->t, "%.10g", v);
     else
-      put(c->t, "null");
+      lsph_text_printf(c->t, "null");
   } else {
-    put(c->t, "%s\t", key);
+    lsph_text_printf(c->t, "%s\t", key);
     if (isfinite(v))
-      put(c->t, "%.10g", v);
+      lsph_text_printf(c->t, "%.10g", v);
     else
-      put(c->t, "nan");
-    put(c->t, "\t%s\n", unit);
+      lsph_text_printf(c->t, "nan");
+    lsph_text_printf(c->t, "\t%s\n", unit);
   }
   c->first = 0;
 }
 
 static void str(fmt_ctx *c, const char *key, const char *v) {
   if (c->json) {
-    put(c->t, "%s\n  \"%s\": \"", c->first ? "" : ",", key);
+    lsph_text_printf(c->t, "%s\n  \"%s\": \"", c->first ? "" : ",", key);
     for (const char *p = v; *p; p++) {
       if (*p == '"' || *p == '\\')
-        put(c->t, "\\%c", *p);
+        lsph_text_printf(c->t, "\\%c", *p);
       else if ((unsigned char)*p < 0x20)
-        put(c->t, "\\u%04x", (unsigned char)*p);
+        lsph_text_printf(c->t, "\\u%04x", (unsigned char)*p);
       else
-        put(c->t, "%c", *p);
+        lsph_text_printf(c->t, "%c", *p);
     }
-    put(c->t, "\"");
+    lsph_text_printf(c->t, "\"");
   } else {
-    put(c->t, "%s\t", key);
-    for (const char *p = v; *p; p++) put(c->t, "%c", *p == '\t' || *p == '\n' ? ' ' : *p);
-    put(c->t, "\t-\n");
+    lsph_text_printf(c->t, "%s\t", key);
+    for (const char *p = v; *p; p++) lsph_text_printf(c->t, "%c", *p == '\t' || *p == '\n' ? ' ' : *p);
+    lsph_text_printf(c->t, "\t-\n");
   }
   c->first = 0;
 }
@@ -91,7 +61,7 @@ char *lsph_report_format(const lsph_report *r, int json) {
   t.s[0] = '\0';
   fmt_ctx c = {&t, json, 1};
   const int d3 = r->dim == 3;
-  if (json) put(&t, "{");
+  if (json) lsph_text_printf(&t, "{");
   num(&c, "dim", r->dim, "-");
   str(&c, "state", r->state);
   num(&c, "state_time_s", r->state_time_s, "s");
@@ -174,9 +144,9 @@ char *lsph_report_format(const lsph_report *r, int json) {
     num(&c, "observed_runout_m", r->observed_runout_m, "m");
     num(&c, "runout_difference_m", r->runout_difference_m, "m");
   }
-  if (json) put(&t, "\n}\n");
-  if (t.bad) {
-    free(t.s);
+  if (json) lsph_text_printf(&t, "\n}\n");
+  if (t.failed) {
+    lsph_text_free(&t);
     return NULL;
   }
   return t.s;
