@@ -152,6 +152,15 @@ static void set_hydrostatic(const seed_particles *p, const lsph_materials *table
   }
 }
 
+/* The gravity and the beta of c0 = beta sqrt(g h_max) the options ask for
+ * (0: the paper's 9.81 m/s^2 and 10). */
+static double seed_gravity(const lsph_seed_options *o) {
+  return o->gravity > 0 ? o->gravity : LSPH_GRAVITY;
+}
+static double seed_beta(const lsph_seed_options *o) {
+  return o->c0_beta > 0 ? o->c0_beta : LSPH_SOUND_BETA;
+}
+
 static int write_source(lsph_file *f, const lsph_seed_options *o, const lsph_seed_report *r,
                         lsph_error *e) {
   char method[256] = "";
@@ -161,8 +170,7 @@ static int write_source(lsph_file *f, const lsph_seed_options *o, const lsph_see
     if (method[0]) strncat(method, ",", sizeof method - strlen(method) - 1);
     strncat(method, nm, sizeof method - strlen(method) - 1);
   }
-  double g = o->gravity > 0 ? o->gravity : LSPH_GRAVITY, gamma = LSPH_TAIT_GAMMA,
-         beta = o->c0_beta > 0 ? o->c0_beta : LSPH_SOUND_BETA;
+  double g = seed_gravity(o), gamma = LSPH_TAIT_GAMMA, beta = seed_beta(o);
   int st;
   if ((st = lsph_file_make_group(f, "/source", e)) ||
       (st = lsph_file_set_attr_str(f, "/source", "method", method, e)) ||
@@ -278,13 +286,12 @@ int lsph_seed(lsph_file *f, const lsph_seed_options *o, const lsph_log *lg,
       fall = lsph_fall_height(t.dim, &b, &fl, &table);
       lsph_boundary_free(&b);
     }
-    double g = o->gravity > 0 ? o->gravity : LSPH_GRAVITY;
-    double beta = o->c0_beta > 0 ? o->c0_beta : LSPH_SOUND_BETA;
+    const double g = seed_gravity(o);
     r->particles = p.n;
     r->seeded_volume = (double)p.n * cell;
     r->described_volume = described_total;
     r->thickness_max = col;
-    r->c0 = lsph_sound_speed_sized(fz1 - fz0 + dp, fall, 0, 0, beta, g, &r->h_max);
+    r->c0 = lsph_sound_speed_sized(fz1 - fz0 + dp, fall, 0, 0, seed_beta(o), g, &r->h_max);
     r->materials = table.n;
     if (st == LSPH_OK) set_hydrostatic(&p, &table, g, r->c0, &fl);
   }
