@@ -9,7 +9,7 @@
 # deposit.geojson, and deposit.gpkg when there is one. When it has run.h5,
 # this build's lsph-post also writes the outline as a GeoPackage to
 # OUTDIR/deposit.gpkg (the study writes only the GeoJSON), and that is
-# checked too; STUDY_DIR itself is only read.
+# checked too; the study's own files are only read.
 #
 # Installs QGIS 3.22 from Debian when PyQGIS is missing (qgis and
 # python3-qgis, as root or through sudo), builds (scripts/setup.sh) and runs
