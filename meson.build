@@ -19,6 +19,8 @@ embree_dep = dependency('embree', method: 'cmake')
 cgal_dep = dependency('CGAL', method: 'cmake')
 gmp_dep = dependency('gmp')
 mpfr_dep = dependency('mpfr')
+# calibration's derivative-free search (libcore/ensemble/calibrate.c)
+nlopt_dep = dependency('nlopt')
 
 add_project_arguments('-DLSPH_VERSION="@0@"'.format(meson.project_version()),
   language: ['c', 'cpp'])

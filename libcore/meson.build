@@ -14,7 +14,7 @@ subdir('report')
 subdir('ensemble')
 
 lsph_deps = [m_dep, gdal_dep, hdf5_dep, openmp_dep, embree_dep, cgal_dep,
-             gmp_dep, mpfr_dep]
+             gmp_dep, mpfr_dep, nlopt_dep]
 
 libcore = library('lsph', lsph_sources + lsph_cpp_sources,
   include_directories: lsph_inc,

@@ -15,6 +15,7 @@ packages=(
   libgdal-dev gdal-bin                               # rasters and vectors
   libhdf5-dev hdf5-tools                             # the pipeline file
   libembree-dev libcgal-dev libgmp-dev libmpfr-dev   # ray queries, CGAL
+  libnlopt-dev                                       # calibration's search
   python-matplotlib-data unzip                       # the default scene's DEM
   gnuplot-nox                                        # post's plots
   python3-numpy python3-h5py python3-gdal time       # validation, benchmark scripts, tests

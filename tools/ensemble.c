@@ -1,9 +1,15 @@
 /* lsph-ensemble: a study of many members (docs/ensembles.md): `sample`
  * draws the design and writes the table, a Makefile and a Slurm job
  * array; `products` turns the members' results into probabilities,
- * distributions and rank correlations. */
+ * distributions and rank correlations; `calibrate` searches the inputs
+ * for the best match of an observed deposit (the library's NLopt loop
+ * calls run_member below for each evaluation). */
+#include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
 #include <limits.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,6 +22,7 @@ static void usage(void) {
   printf(
       "Usage: lsph-ensemble sample STUDY.toml -o DIR [--overwrite] [-q]\n"
       "       lsph-ensemble products DIR [-o OUTDIR] [-q]\n"
+      "       lsph-ensemble calibrate STUDY.toml -o DIR [--overwrite] [-q]\n"
       "Run a landslide study as an ensemble of members (docs/ensembles.md).\n"
       "\n"
       "sample    read the study file, draw its Latin hypercube and write\n"
@@ -32,10 +39,17 @@ static void usage(void) {
       "          Members that failed or did not run are counted and named\n"
       "          (stderr, members.csv, the rasters' metadata); probabilities are\n"
       "          over the members that finished.\n"
+      "calibrate search the study's [calibration] inputs within their ranges\n"
+      "          (NLopt, Nelder-Mead by default) for the best match of the\n"
+      "          observed outline (the CSI, maximised) or run-out (|error|,\n"
+      "          minimised); each evaluation is member DIR/members/NNN, run by\n"
+      "          make -C DIR member-NNN. Writes DIR/calibration.csv (every\n"
+      "          evaluation) and DIR/calibration_best.csv (those within the\n"
+      "          margin of the best, best first); one summary line on stderr.\n"
       "\n"
       "Options:\n"
-      "  -o DIR              the study folder (sample) or products folder\n"
-      "      --overwrite, --force  sample: replace another study's members\n"
+      "  -o DIR              the study folder (sample, calibrate) or products folder\n"
+      "      --overwrite, --force  sample, calibrate: replace another study's members\n"
       "  -q, --quiet         no informational messages\n"
       "  -h, --help          show this help and exit\n"
       "  -V, --version       show versions and exit\n"
@@ -57,6 +71,38 @@ static void programs_dir(const char *argv0, char *out, size_t len) {
   char *slash = strrchr(exe, '/');
   if (slash) slash[1] = '\0';
   snprintf(out, len, "%s", slash ? exe : "");
+}
+
+/* The library's callback: one member through the folder's Makefile, as
+ * make -C DIR member-NNN (the target a Slurm task runs). Its "member NNN:
+ * done" goes to stderr (nowhere with -q); a member that fails is no error
+ * (its failed file says why), make that cannot be run is. */
+static int run_member(void *user, const char *dir, const char *id, lsph_error *e) {
+  int quiet = *(const int *)user;
+  char target[64];
+  snprintf(target, sizeof target, "member-%s", id);
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid < 0) return lsph_fail(e, LSPH_EIO, "make: cannot fork: %s", strerror(errno));
+  if (pid == 0) {
+    int fd = quiet ? open("/dev/null", O_WRONLY) : dup(2);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      if (quiet) dup2(fd, 2);
+      close(fd);
+    }
+    execlp("make", "make", "--no-print-directory", "-s", "-C", dir, target, (char *)NULL);
+    _exit(127);
+  }
+  int status;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return lsph_fail(e, LSPH_EIO, "make: %s", strerror(errno));
+  if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM))
+    return lsph_fail(e, LSPH_EINTR, "make -C %s %s: interrupted", dir, target);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    return lsph_fail(e, LSPH_EIO, "make -C %s %s: make could not be run (is it installed?)",
+                     dir, target);
+  return LSPH_OK;
 }
 
 int main(int argc, char **argv) {
@@ -86,10 +132,10 @@ int main(int argc, char **argv) {
         tool_usage_error("unknown option %s", argv[optind - 1]);
     }
   }
-  if (optind >= argc) tool_usage_error("no command (sample or products)");
+  if (optind >= argc) tool_usage_error("no command (sample, products or calibrate)");
   const char *cmd = argv[optind++];
   if (optind != argc - 1)
-    tool_usage_error("%s takes one %s", cmd, !strcmp(cmd, "sample") ? "STUDY.toml" : "DIR");
+    tool_usage_error("%s takes one %s", cmd, strcmp(cmd, "products") ? "STUDY.toml" : "DIR");
   const char *arg = argv[optind];
   lsph_log lg = tool_log(quiet);
   lsph_error e = {0};
@@ -111,5 +157,32 @@ int main(int argc, char **argv) {
               r.failed_list);
     return tool_report(st, &e);
   }
-  tool_usage_error("unknown command '%s' (sample or products)", cmd);
+  if (!strcmp(cmd, "calibrate")) {
+    if (!out) tool_usage_error("calibrate: -o DIR is required");
+    char programs[PATH_MAX];
+    programs_dir(argv[0], programs, sizeof programs);
+    lsph_calibrate_options o = {.study = arg, .dir = out, .programs = programs,
+                                .overwrite = overwrite, .run_member = run_member,
+                                .user = &quiet};
+    lsph_calibrate_result r;
+    int st = lsph_ensemble_calibrate(&o, &r, &lg, &e);
+    if (!st) {
+      char best[512];
+      int m = 0;
+      for (int i = 0; i < r.ninputs && m < (int)sizeof best; i++)
+        m += snprintf(best + m, sizeof best - (size_t)m, "%s%s %.6g", i ? ", " : "", r.name[i],
+                      r.best[i]);
+      if (r.csi_target)
+        fprintf(stderr, "calibrate: best CSI %.4f at %s (member %s; %ld evaluations, %ld "
+                "failed, %ld within the margin; %s)\n", r.best_score, best, r.best_member,
+                r.evaluations, r.failed, r.near_best, r.algorithm);
+      else
+        fprintf(stderr, "calibrate: best |run-out error| %.3g m (run-out %.6g m) at %s (member "
+                "%s; %ld evaluations, %ld failed, %ld within the margin; %s)\n", r.best_score,
+                r.best_runout_m, best, r.best_member, r.evaluations, r.failed, r.near_best,
+                r.algorithm);
+    }
+    return tool_report(st, &e);
+  }
+  tool_usage_error("unknown command '%s' (sample, products or calibrate)", cmd);
 }

@@ -15,4 +15,14 @@ char *lsph_slurp(const char *path, size_t *len);
 int lsph_write_atomic(const char *path, const char *text, size_t len, int mode,
                       lsph_error *e);
 
+/* Remove a file or folder tree (absent: fine). */
+int lsph_remove_tree(const char *path, lsph_error *e);
+/* The Makefile of a calibration folder (its members' values in
+ * members/NNN/values.mk), malloc'd; post_options NULL for none. */
+char *lsph_calibration_makefile(const lsph_study *s, const char *programs, const char *dir,
+                                const char *post_options, size_t *len);
+/* A member's values.mk (v indexed by enum lsph_param), malloc'd. */
+char *lsph_member_values_text(const char *id, const double *v, const char *release,
+                              size_t *len);
+
 #endif

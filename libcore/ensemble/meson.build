@@ -1,2 +1,3 @@
 # ensemble wing: above report; appends its C files to lsph_sources.
-lsph_sources += files('study.c', 'lhs.c', 'sample.c', 'ensemble_products.c')
+lsph_sources += files('study.c', 'lhs.c', 'sample.c', 'ensemble_products.c',
+  'calibrate.c')

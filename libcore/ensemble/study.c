@@ -31,6 +31,14 @@ typedef struct raw_input {
   char values[LSPH_ENSEMBLE_MAX_CHOICES][LSPH_PATH_LEN];
 } raw_input;
 
+/* What the [calibration] table said, checked once the inputs are known. */
+typedef struct raw_cal {
+  int ninputs, nstart, has_margin;
+  long inputs_line, start_line;
+  char inputs[LSPH_ENSEMBLE_MAX_INPUTS][32];
+  double start[LSPH_ENSEMBLE_MAX_INPUTS];
+} raw_cal;
+
 /* Characters a path or option may not hold: the Makefile and the shell
  * carry them as they are. */
 static int unsafe(const char *s, int spaces_ok) {
@@ -368,7 +376,123 @@ static int input_key(lsph_kv_line *ln, const char *path, const char *base, lsph_
   return st;
 }
 
-static int read_file(const char *path, lsph_study *s, raw_input *raw, char *base,
+static int calibration_key(lsph_kv_line *ln, const char *path, const char *base,
+                           lsph_study *s, raw_cal *rc, lsph_error *e) {
+  const char *k = ln->key;
+  lsph_calibration *c = &s->cal;
+  char tmp[LSPH_PATH_LEN];
+  int st = LSPH_OK;
+  if (!strcmp(k, "observed")) {
+    if ((st = lsph_kv_string(ln, path, 0, tmp, sizeof tmp, e))) return st;
+    return resolve(s->check_files, path, base, ln->line, "calibration", k, tmp, c->observed, e);
+  } else if (!strcmp(k, "runout_m")) {
+    if ((st = lsph_kv_number(ln, path, &c->runout_m, e))) return st;
+    if (!(c->runout_m > 0))
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] runout_m: %g must be > 0",
+                       path, ln->line, c->runout_m);
+  } else if (!strcmp(k, "inputs")) {
+    char *items[LSPH_ENSEMBLE_MAX_INPUTS];
+    int q;
+    if ((st = lsph_kv_array(ln, path, items, LSPH_ENSEMBLE_MAX_INPUTS, &rc->ninputs, &q, e)))
+      return st;
+    if (!rc->ninputs || !q)
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] inputs: expected an array "
+                       "of input names (\"friction_angle\", ...)", path, ln->line);
+    for (int i = 0; i < rc->ninputs; i++) snprintf(rc->inputs[i], sizeof rc->inputs[i], "%s", items[i]);
+    rc->inputs_line = ln->line;
+  } else if (!strcmp(k, "start")) {
+    if ((st = numbers(ln, path, rc->start, LSPH_ENSEMBLE_MAX_INPUTS, &rc->nstart, e))) return st;
+    rc->start_line = ln->line;
+  } else if (!strcmp(k, "max_evaluations")) {
+    if ((st = as_count(ln, path, 1, LSPH_CAL_MAX_EVALUATIONS, &c->max_evaluations, e))) return st;
+  } else if (!strcmp(k, "margin")) {
+    if ((st = lsph_kv_number(ln, path, &c->margin, e))) return st;
+    if (!(c->margin >= 0))
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] margin: %g must be >= 0",
+                       path, ln->line, c->margin);
+    rc->has_margin = 1;
+  } else if (!strcmp(k, "initial_step")) {
+    if ((st = lsph_kv_number(ln, path, &c->initial_step, e))) return st;
+    if (!(c->initial_step > 0 && c->initial_step <= 1))
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] initial_step: %g must be in "
+                       "(0, 1] (a fraction of each range)", path, ln->line, c->initial_step);
+  } else if (!strcmp(k, "algorithm")) {
+    static const char *names[] = {"neldermead", "bobyqa", "cobyla", "sbplx"};
+    if ((st = lsph_kv_string(ln, path, 0, tmp, sizeof tmp, e))) return st;
+    int a = 0;
+    while (a < 4 && strcmp(tmp, names[a])) a++;
+    if (a == 4)
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] algorithm: unknown '%.40s' "
+                       "(neldermead, bobyqa, cobyla, sbplx)", path, ln->line, tmp);
+    c->algorithm = a;
+  } else {
+    return unknown(ln, path, "observed, runout_m, inputs, start, max_evaluations, margin, "
+                   "initial_step, algorithm", e);
+  }
+  return st;
+}
+
+/* The [calibration] table against the inputs: each searched input is an
+ * [input.NAME] with a finite range, the start lies in it. */
+static int check_calibration(lsph_study *s, const raw_cal *rc, lsph_error *e) {
+  lsph_calibration *c = &s->cal;
+  const char *p = s->path;
+  int has_obs = c->observed[0] != '\0', has_run = !isnan(c->runout_m);
+  if (has_obs == has_run)
+    return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration]: %s", p, c->line,
+                     has_obs ? "give 'observed' or 'runout_m', not both"
+                             : "no target: 'observed' (an outline file) or 'runout_m' (m)");
+  if (rc->ninputs) {
+    for (int i = 0; i < rc->ninputs; i++) {
+      int j = 0;
+      while (j < s->ninputs && strcmp(lsph_param_name(s->input[j].param), rc->inputs[i])) j++;
+      if (j == s->ninputs)
+        return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] inputs: '%.40s' is no "
+                         "[input.NAME] of the study", p, rc->inputs_line, rc->inputs[i]);
+      for (int m = 0; m < i; m++)
+        if (c->input[m] == j)
+          return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] inputs: '%s' given twice",
+                           p, rc->inputs_line, rc->inputs[i]);
+      c->input[c->ninputs++] = j;
+    }
+  } else {
+    for (int j = 0; j < s->ninputs; j++)
+      if (s->input[j].dist != LSPH_DIST_CHOICE) c->input[c->ninputs++] = j;
+    if (!c->ninputs)
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration]: no [input.NAME] with a "
+                       "range to search", p, c->line);
+  }
+  for (int i = 0; i < c->ninputs; i++) {
+    const lsph_ensemble_input *in = &s->input[c->input[i]];
+    const char *name = lsph_param_name(in->param);
+    if (in->dist == LSPH_DIST_CHOICE)
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] inputs: [input.%s] is a "
+                       "choice; only a range can be searched", p, c->line, name);
+    c->lo[i] = in->dist == LSPH_DIST_UNIFORM ? in->a : in->lo;
+    c->hi[i] = in->dist == LSPH_DIST_UNIFORM ? in->b : in->hi;
+    if (!isfinite(c->lo[i]) || !isfinite(c->hi[i]))
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] inputs: [input.%s] has no "
+                       "range to search (a %s needs 'min' and 'max')", p, c->line, name,
+                       in->dist == LSPH_DIST_NORMAL ? "normal" : "lognormal");
+    c->start[i] = 0.5 * (c->lo[i] + c->hi[i]);
+  }
+  if (rc->nstart) {
+    if (rc->nstart != c->ninputs)
+      return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] start: %d values for %d "
+                       "inputs", p, rc->start_line, rc->nstart, c->ninputs);
+    for (int i = 0; i < c->ninputs; i++) {
+      if (!(rc->start[i] >= c->lo[i] && rc->start[i] <= c->hi[i]))
+        return lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] start: %s %g is outside "
+                         "[%g, %g]", p, rc->start_line, lsph_param_name(s->input[c->input[i]].param),
+                         rc->start[i], c->lo[i], c->hi[i]);
+      c->start[i] = rc->start[i];
+    }
+  }
+  if (!rc->has_margin) c->margin = has_obs ? 0.05 : s->spacing;
+  return LSPH_OK;
+}
+
+static int read_file(const char *path, lsph_study *s, raw_input *raw, raw_cal *rc, char *base,
                      lsph_error *e) {
   FILE *fp = fopen(path, "r");
   if (!fp) return lsph_fail(e, LSPH_EIO, "%s: %s", path, strerror(errno));
@@ -403,11 +527,18 @@ static int read_file(const char *path, lsph_study *s, raw_input *raw, char *base
         cur = s->ninputs++;
         s->input[cur].param = p;
         raw[cur].line = ln.line;
+      } else if (!strcmp(t, "calibration")) {
+        if (s->cal.present) {
+          st = lsph_fail(e, LSPH_EDATA, "%s: line %ld: [calibration] given twice", path, ln.line);
+          break;
+        }
+        s->cal.present = 1;
+        s->cal.line = ln.line;
       } else if (strcmp(t, "study") && strcmp(t, "scene") && strcmp(t, "products") &&
                  strcmp(t, "slurm")) {
         st = lsph_fail(e, LSPH_EDATA,
                        "%s: line %ld: unknown table [%.60s] (known: study, scene, products, "
-                       "slurm, input.NAME)", path, ln.line, t);
+                       "slurm, calibration, input.NAME)", path, ln.line, t);
         break;
       }
       continue;
@@ -421,13 +552,14 @@ static int read_file(const char *path, lsph_study *s, raw_input *raw, char *base
     else if (!strcmp(t, "scene")) st = scene_key(&ln, path, base, s, NULL, &members, &have_members, e);
     else if (!strcmp(t, "products")) st = products_key(&ln, path, base, s, NULL, &members, &have_members, e);
     else if (!strcmp(t, "slurm")) st = slurm_key(&ln, path, base, s, NULL, &members, &have_members, e);
+    else if (!strcmp(t, "calibration")) st = calibration_key(&ln, path, base, s, rc, e);
     else st = input_key(&ln, path, base, s, &raw[cur], &members, &have_members, e);
     if (st) break;
   }
 out:
   fclose(fp);
   if (st) return st;
-  if (!have_members)
+  if (!have_members && !s->cal.present) /* a calibration's members are its evaluations */
     return lsph_fail(e, LSPH_EDATA, "%s: [study] members: not given", path);
   s->members = members;
   s->base = members;
@@ -450,11 +582,21 @@ static int study_read(const char *path, lsph_study *s, int check, lsph_error *e)
   if (!realpath(path, real)) return lsph_fail(e, LSPH_EIO, "%s: %s", path, strerror(errno));
   char *slash = strrchr(real, '/');
   snprintf(base, sizeof base, "%.*s", slash == real ? 1 : (int)(slash - real), real);
+  s->cal.runout_m = NAN;
+  s->cal.max_evaluations = 30;
+  s->cal.initial_step = 0.25;
   raw_input *raw = calloc(LSPH_ENSEMBLE_MAX_INPUTS, sizeof *raw);
-  if (!raw) return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", path);
-  int st = read_file(path, s, raw, base, e);
+  raw_cal *rc = calloc(1, sizeof *rc);
+  if (!raw || !rc) {
+    free(raw);
+    free(rc);
+    return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", path);
+  }
+  int st = read_file(path, s, raw, rc, base, e);
   for (int j = 0; !st && j < s->ninputs; j++) st = check_input(s, &raw[j], &s->input[j], base, e);
+  if (!st && s->cal.present) st = check_calibration(s, rc, e);
   free(raw);
+  free(rc);
   if (st) return st;
   int varies[LSPH_NPARAMS] = {0};
   for (int j = 0; j < s->ninputs; j++) varies[s->input[j].param] = 1;

@@ -51,6 +51,30 @@ typedef struct lsph_ensemble_input {
   double weight[LSPH_ENSEMBLE_MAX_CHOICES];                    /* normalised */
 } lsph_ensemble_input;
 
+/* The [calibration] table (docs/ensembles.md, "Calibration"). */
+enum lsph_cal_algorithm {
+  LSPH_CAL_NELDERMEAD, /* NLOPT_LN_NELDERMEAD (the default) */
+  LSPH_CAL_BOBYQA,     /* NLOPT_LN_BOBYQA */
+  LSPH_CAL_COBYLA,     /* NLOPT_LN_COBYLA */
+  LSPH_CAL_SBPLX       /* NLOPT_LN_SBPLX */
+};
+#define LSPH_CAL_MAX_EVALUATIONS 10000
+
+typedef struct lsph_calibration {
+  int present;                  /* the study file has a [calibration] table */
+  long line;                    /* its header's line */
+  char observed[LSPH_PATH_LEN]; /* an observed deposit outline (maximise the CSI), or "" */
+  double runout_m;              /* an observed run-out (minimise |error|), NAN when not given */
+  int ninputs;                  /* the inputs searched: indices into lsph_study.input */
+  int input[LSPH_ENSEMBLE_MAX_INPUTS];
+  double lo[LSPH_ENSEMBLE_MAX_INPUTS], hi[LSPH_ENSEMBLE_MAX_INPUTS]; /* their bounds */
+  double start[LSPH_ENSEMBLE_MAX_INPUTS]; /* the start point (default the middles) */
+  long max_evaluations;         /* default 30 */
+  double margin;                /* the near-best set: within this of the best score */
+  double initial_step;          /* the first step, a fraction of each range (default 0.25) */
+  int algorithm;                /* enum lsph_cal_algorithm */
+} lsph_calibration;
+
 typedef struct lsph_study {
   char path[LSPH_PATH_LEN];
   /* the runs; with a Saltelli design base (k + 2), base being [study]
@@ -78,6 +102,7 @@ typedef struct lsph_study {
   int check_files; /* set by the reader: 1 when files were checked */
   int ninputs;
   lsph_ensemble_input input[LSPH_ENSEMBLE_MAX_INPUTS];
+  lsph_calibration cal;
 } lsph_study;
 
 /* Read and check a study file. Each mistake is one message naming the file
@@ -156,6 +181,44 @@ typedef struct lsph_products_result {
  * members that finished. Fails when none did. */
 int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result *r,
                            const lsph_log *lg, lsph_error *e);
+
+/* Calibration (docs/ensembles.md, "Calibration"): NLopt searches the
+ * [calibration] inputs within their ranges for the best score, the CSI
+ * against an observed outline (maximised) or |run-out - observed run-out|
+ * (minimised). Each evaluation is one member of DIR/members/NNN, whose
+ * values the library writes to members/NNN/values.mk (read by DIR/Makefile,
+ * the same stages as `sample`'s); the caller runs it (the library runs no
+ * program) and the library reads its summary.tsv. */
+typedef struct lsph_calibrate_options {
+  const char *study;    /* the study file, with a [calibration] table */
+  const char *dir;      /* the calibration folder */
+  const char *programs; /* folder of the lsph-* programs ("" for PATH), ends in '/' */
+  int overwrite;        /* replace a folder made from another study file */
+  /* Run member id (e.g. "007") of the folder dir: make -C dir member-007.
+     Returns 0 when the member's pipeline ran (a failed member is no error:
+     the library finds its `failed` file), or an lsph status to stop. */
+  int (*run_member)(void *user, const char *dir, const char *id, lsph_error *e);
+  void *user;
+} lsph_calibrate_options;
+
+typedef struct lsph_calibrate_result {
+  long evaluations, failed, near_best; /* near_best: within the margin, the best included */
+  int csi_target;                      /* 1: the score is the CSI; 0: |run-out error| */
+  double best_score, best_csi, best_runout_m;
+  char best_member[16];
+  int ninputs;
+  char name[LSPH_ENSEMBLE_MAX_INPUTS][32];
+  double best[LSPH_ENSEMBLE_MAX_INPUTS];
+  const char *algorithm; /* NLopt's name of it */
+} lsph_calibrate_result;
+
+/* Read the study, check its [calibration] (an observed outline outside the
+ * DEM is refused), run the search and write DIR/calibration.csv (every
+ * evaluation: its inputs, status and score) and DIR/calibration_best.csv
+ * (the evaluations within the margin of the best, best first). Fails when
+ * no member finished. */
+int lsph_ensemble_calibrate(const lsph_calibrate_options *o, lsph_calibrate_result *r,
+                            const lsph_log *lg, lsph_error *e);
 
 #ifdef __cplusplus
 }
