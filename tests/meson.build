@@ -78,6 +78,7 @@ cli_tests = {
   'stability_quick': 'cli/stability_quick.sh',
   'validation_quick': 'cli/validation_quick.sh',
   'cli_ensemble': 'cli/ensemble.sh',
+  'cli_ensemble_calibrate': 'cli/ensemble_calibrate.sh',
 }
 foreach name, script : cli_tests
   test(name, bash, args: [files(script)], env: test_env, suite: 'cli',
