@@ -42,6 +42,7 @@ typedef struct calib {
   evaluation *ev;
   long n, cap;
   int st; /* a status that stopped the search */
+  nlopt_opt opt;
 } calib;
 
 /* The study's DEM extent {xmin, ymin, xmax, ymax} and its CRS (WKT, "" when none). */
@@ -130,12 +131,22 @@ static void read_figures(const char *dir, evaluation *v) {
   free(txt);
 }
 
-/* NLopt's objective: x in [0, 1]^k, the searched inputs scaled to their ranges. */
+/* One evaluation at x in [0, 1]^k, the searched inputs scaled to their ranges. */
+static double evaluate(unsigned k, const double *x, calib *c);
+
+/* NLopt's objective: a failure to run a member stops the search. */
 static double objective(unsigned k, const double *x, double *grad, void *data) {
   (void)grad; /* derivative-free algorithms only */
   calib *c = data;
+  double f = evaluate(k, x, c);
+  if (c->st) nlopt_force_stop(c->opt);
+  return f;
+}
+
+static double evaluate(unsigned k, const double *x, calib *c) {
   const lsph_study *s = c->s;
   const lsph_calibration *cal = &s->cal;
+  if (c->st) return NAN; /* stopped: NLopt returns at once */
   if (c->n == c->cap) {
     long cap = c->cap ? 2 * c->cap : 64;
     evaluation *ev = realloc(c->ev, (size_t)cap * sizeof *ev);
@@ -363,6 +374,7 @@ int lsph_ensemble_calibrate(const lsph_calibrate_options *o, lsph_calibrate_resu
   }
   nlopt_set_lower_bounds(opt, lo);
   nlopt_set_upper_bounds(opt, hi);
+  c.opt = opt;
   if (c.csi_target) nlopt_set_max_objective(opt, objective, &c);
   else nlopt_set_min_objective(opt, objective, &c);
   nlopt_set_maxeval(opt, (int)cal->max_evaluations);

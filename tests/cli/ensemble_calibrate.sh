@@ -128,8 +128,12 @@ check "calibrating again reuses the members (none run) to the same records" \
   '[ $? -eq 0 ] && ! grep -q ": done$" again.err && cmp -s cal/calibration.csv first.csv'
 
 # ---- calibrate: minimise the run-out error ----------------------------------
+# phi alone, the cohesion the truth's (a material of c = 5000 Pa: an input
+# not searched keeps the base material's value)
+sed 's/^cohesion = .*/cohesion = 5000/' material.toml > material_c5000.toml
 truth_runout=$(awk -F'\t' '$1 == "runout_m" { print $2 }' truth.tsv)
 sed -e "s|^observed = .*|runout_m = $truth_runout|; s|^inputs = .*|inputs = [\"friction_angle\"]|" \
+    -e 's|^material = .*|material = "material_c5000.toml"|' \
     -e 's|^start = .*|start = [25]|; s|^max_evaluations = .*|max_evaluations = 4|; s|^margin = .*|margin = 0.5|' \
     cal.toml > runout.toml
 "$E" calibrate runout.toml -o rcal 2> runout.err
@@ -181,7 +185,7 @@ for f in lyr:
 out = None
 PYEOF
 printf '%s\n[calibration]\nobserved = "far.gpkg"\n' "$base" |
-  bad "an observed outline outside the DEM" "\[calibration\] observed: the outline lies outside the DEM" "far.gpkg: "
+  bad "an observed outline outside the DEM" "\[calibration\] observed: the outline lies outside the DEM" "/.*/far.gpkg: "
 printf '%s\n[input.viscosity]\ndistribution = "lognormal"\nmu = 5\nsigma = 0.5\n[calibration]\nobserved = "observed.gpkg"\ninputs = ["viscosity"]\n' "$base" |
   bad "a calibration input with no range" "\[calibration\] inputs: \[input.viscosity\] has no range to search" "bad.toml: "
 printf '%s\n[calibration]\nobserved = "observed.gpkg"\nmaxevals = 3\n' "$base" |
@@ -198,14 +202,22 @@ printf '%s\n[calibration]\nobserved = "nothere.gpkg"\n' "$base" |
   bad "a missing observed file" "\[calibration\] observed: .*nothere.gpkg: No such file" "bad.toml: "
 printf '%s\n[calibration]\nobserved = "observed.gpkg"\nmax_evaluations = 0\n' "$base" |
   bad "max_evaluations 0" "\[calibration\] max_evaluations: 0 is not a whole number in 1 to 10000" "bad.toml: "
+"$E" calibrate runout.toml -o cal 2> other.err
+rc=$?
+check "a folder of another study's calibration is refused: $(cat other.err)" \
+  '[ $rc -eq 2 ] && grep -q "^ensemble: cal: holds the members of another study file" other.err &&
+   cmp -s cal/calibration.csv first.csv'
 "$E" calibrate study.toml -o nocal 2> nocal.err
+rc=$?
 check "a study without [calibration]: $(cat nocal.err)" \
-  '[ $? -eq 1 ] && grep -q "^ensemble: study.toml: no \[calibration\] table" nocal.err'
+  '[ $rc -eq 1 ] && grep -q "^ensemble: study.toml: no \[calibration\] table" nocal.err'
 "$E" sample study.toml -o sampled -q && "$E" calibrate cal.toml -o sampled 2> sampled.err
+rc=$?
 check "a sampled ensemble's folder is refused: $(cat sampled.err)" \
-  '[ $? -eq 2 ] && grep -q "^ensemble: sampled: holds a sampled ensemble" sampled.err'
+  '[ $rc -eq 2 ] && grep -q "^ensemble: sampled: holds a sampled ensemble" sampled.err'
 "$E" sample cal.toml -o calsample 2> calsample.err
+rc=$?
 check "sample of a calibration study without members: $(cat calsample.err)" \
-  '[ $? -eq 1 ] && grep -q "\[study\] members: not given" calsample.err'
+  '[ $rc -eq 1 ] && grep -q "\[study\] members: not given" calsample.err'
 
 exit $fail
