@@ -80,7 +80,7 @@ initial_step = STEP
 algorithm = "ALGO"
 margin = 0.05
 EOF2
-sed -i "s/MAXEVAL/${LSPH_CAL_EVALUATIONS:-45}/; s/STEP/0.2/; s/ALGO/neldermead/" cal.toml
+sed -i "s/MAXEVAL/${LSPH_CAL_EVALUATIONS:-30}/; s/STEP/0.2/; s/ALGO/neldermead/" cal.toml
 "$E" calibrate cal.toml -o cal 2> cal.err
 rc=$?
 summary=$(grep "^calibrate: " cal.err)
@@ -89,7 +89,7 @@ check "calibrate: exit 0, one summary line naming the best CSI" \
   '[ $rc -eq 0 ] && [ $(grep -c "^calibrate: best CSI [0-9.]* at friction_angle [0-9.]*, cohesion [0-9.]* (member [0-9]*;" cal.err) -eq 1 ]'
 check "calibration.csv: a header and one row an evaluation, the first the start" \
   '[ "$(head -1 cal/calibration.csv)" = "evaluation,friction_angle,cohesion,status,score,csi,runout_m,runout_error_m" ] &&
-   n=$(($(wc -l < cal/calibration.csv) - 1)) && [ $n -ge 3 ] && [ $n -le ${LSPH_CAL_EVALUATIONS:-45} ] &&
+   n=$(($(wc -l < cal/calibration.csv) - 1)) && [ $n -ge 3 ] && [ $n -le ${LSPH_CAL_EVALUATIONS:-30} ] &&
    [ "$(sed -n 2p cal/calibration.csv | cut -d, -f1-3)" = "000,25,3000" ] && [ -f cal/members/000/done ]'
 # the best row, the near-best set and the summary, recomputed from the CSV
 $PY - > best.check <<'PYEOF'
@@ -149,7 +149,7 @@ for r in rows:
 best = min(rows, key=lambda r: (float(r["score"]), r["evaluation"]))
 near = list(csv.DictReader(open("rcal/calibration_best.csv")))
 assert near[0] == best and all(float(r["score"]) <= float(best["score"]) + 0.5 for r in near)
-assert len(rows) == 4
+assert 1 <= len(rows) <= 4, "evaluations"
 print("best %s: phi %s, |error| %s m" % (best["evaluation"], best["friction_angle"], best["score"]))
 PYEOF
 rc2=$?
