@@ -15,26 +15,34 @@
 #  - dam-break-cap: the same stopped by --time 0.05 with a snapshot every
 #    0.01 s, so that the last snapshot and /run/final have the same time;
 #  - dam-break-2d: lsph-case dam-break (2D), 150 steps;
-#  - terrain-ep: the default scene's DEM cut to 1 km around its release
-#    (tests/cli/golden.sh's scene), lsph-dem2bnd at 20 m, lsph-seed, and
+#  - terrain-ep: the default scene's DEM cut to 1 km around the east-flank
+#    source (data/east-flank.geojson, tests/cli/golden.sh's scene),
+#    lsph-dem2bnd at 20 m, lsph-seed, and
 #    lsph-run --rheology elastoplastic for 100 steps with a snapshot every
 #    0.5 s: UTM coordinates, a real terrain, the stress.
-# pvpython needs no display for this (it reads, renders nothing).
-# Exit status 1 when any reader fails any check.
+# terrain-ep and dam-break-3d are also rendered, OUTDIR/paraview-NAME.png.
+# Debian's ParaView draws through X even offscreen: with no DISPLAY, pvpython
+# runs under xvfb-run (xvfb, installed when missing).
+# Exit status 1 when any reader or render fails any check.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 say() { printf 'paraview: %s\n' "$*" >&2; }
 
-if ! command -v pvpython >/dev/null; then
+need=()
+command -v pvpython >/dev/null || need+=(paraview python3-paraview)
+[ -n "${DISPLAY:-}" ] || command -v xvfb-run >/dev/null || need+=(xvfb xauth)
+if [ ${#need[@]} -gt 0 ]; then
   if [ "$(id -u)" -eq 0 ]; then sudo=""
   elif command -v sudo >/dev/null; then sudo="sudo"
-  else say "pvpython is missing (apt-get install paraview python3-paraview as root)"; exit 1
+  else say "missing: ${need[*]} (apt-get install ${need[*]} as root)"; exit 1
   fi
-  say "installing ParaView (paraview, python3-paraview: about 1 GB)"
+  say "installing ${need[*]} (ParaView: about 1 GB)"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-    paraview python3-paraview >&2
+    "${need[@]}" >&2
 fi
+pv=(pvpython --force-offscreen-rendering)
+[ -n "${DISPLAY:-}" ] || pv=(xvfb-run -a -s "-screen 0 1600x1200x24" "${pv[@]}")
 scripts/setup.sh
 bin=$(cd "${LSPH_BUILD:-build}" && pwd)/tools
 src=$(pwd)
@@ -60,10 +68,10 @@ say "runs in $out"
 [ -f dem.tif ] || "$src/scripts/default-scene.sh" dem.tif 2>/dev/null
 "$bin/lsph-dem2bnd" dem.tif --t_srs EPSG:32616 --window 748100,4045000,749100,4045850 \
   -s 20 -q -o terrain.h5
-"$bin/lsph-seed" terrain.h5 -q --release "$src/data/release.geojson" --thickness 20 \
+"$bin/lsph-seed" terrain.h5 -q --release "$src/data/east-flank.geojson" --thickness 20 \
   --material "$src/data/materials/shuicheng.toml" -o terrain-seeded.h5
 "$bin/lsph-run" terrain-seeded.h5 -q --max-steps 100 --snapshot-every 0.5 \
   --rheology elastoplastic -o terrain-ep.run.h5
 
-pvpython "$src/scripts/clients/paraview_check.py" dam-break-3d.run.h5.xmf \
+"${pv[@]}" "$src/scripts/clients/paraview_check.py" dam-break-3d.run.h5.xmf \
   dam-break-cap.run.h5.xmf dam-break-2d.run.h5.xmf terrain-ep.run.h5.xmf

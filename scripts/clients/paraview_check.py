@@ -1,7 +1,8 @@
-"""Does ParaView show a run's XDMF sidecar? Run with pvpython (no display
-needed: the check reads, it renders nothing):
+"""Does ParaView show a run's XDMF sidecar? Run with pvpython, offscreen (no
+display needed):
 
-    pvpython scripts/clients/paraview_check.py RUN.h5.xmf [RUN2.h5.xmf ...]
+    pvpython --force-offscreen-rendering scripts/clients/paraview_check.py \
+        RUN.h5.xmf [RUN2.h5.xmf ...]
 
 Each sidecar is opened with every XDMF reader ParaView has (XDMFReader, the
 XDMF 2 one; Xdmf3ReaderS and Xdmf3ReaderT), and its run file (the .xmf's
@@ -17,7 +18,17 @@ name without .xmf) is read with h5py for what the readers must show:
     0..N-1;
   - the boundary block has the rows of /boundary as points and cells, at
     /boundary/position plus the origin within 1e-6 m.
-Prints one line per reader and sidecar; exit status 1 when any check fails.
+Each 3D run with a boundary is also rendered at its last time step (read by
+Xdmf3ReaderS) into paraview-NAME.png beside its sidecar (NAME: the sidecar's
+name up to ".run.h5.xmf"): the boundary particles as small grey points, the
+fluid's as larger points coloured by the velocity's magnitude with a legend,
+the camera looking down at 40 degrees from the south-south-west at the whole
+boundary. The PNG is read back (vtkPNGReader) and the render fails when fewer
+than 5% of its pixels differ from the background (the terrain covers far
+more) or fewer than 100 pixels outside the legend are coloured (not grey:
+the fluid; 360 points of 9 px would give up to 29000).
+Prints one line per reader and sidecar, and one per render; exit status 1
+when any check fails.
 """
 import os
 import sys
@@ -50,6 +61,7 @@ def expected(h5path):
             steps.append((t, g))
     n = f["/fluid/position"].shape[0]
     want = {
+        "dim": dim,
         "n": n,
         "steps": [t for t, _ in steps],
         "points": {t: f[g]["position"][()] + add for t, g in steps},
@@ -151,6 +163,105 @@ def check(kind, xmf, want):
     return times, bad
 
 
+BACKGROUND = (1.0, 1.0, 1.0)
+SIZE = (1200, 800)
+LEGEND_X = 0.86  # the legend's left edge, as a fraction of the width
+MIN_BACKGROUND_OFF = 0.05  # of the pixels
+MIN_FLUID = 100  # coloured pixels outside the legend
+
+
+def producer(ds):
+    """A pipeline source holding the VTK data set ds (builtin session)."""
+    tp = pv.PVTrivialProducer()
+    tp.GetClientSideObject().SetOutput(ds)
+    tp.UpdatePipeline()
+    return tp
+
+
+def render(xmf, png):
+    """Render the run's last state into png; (problems, width, height,
+    pixels off the background, coloured pixels outside the legend, time)."""
+    r = pv.Xdmf3ReaderS(FileName=[xmf])
+    r.UpdatePipelineInformation()
+    tv = r.TimestepValues
+    t = float(tv[-1]) if hasattr(tv, "__len__") else float(tv)
+    r.UpdatePipeline(t)
+    ls = leaves(servermanager.Fetch(r))
+    fl = [d for d in ls if d.GetPointData().HasArray("velocity")]
+    bd = [d for d in ls if d.GetPointData().HasArray("kind")]
+    if len(fl) != 1 or len(bd) != 1:
+        pv.Delete(r)
+        return ["%d fluid and %d boundary blocks at t = %.6g s" % (len(fl), len(bd), t)], 0, 0, 0, 0, t
+    view = pv.CreateView("RenderView")
+    view.ViewSize = list(SIZE)
+    view.Background = list(BACKGROUND)
+    view.OrientationAxesVisibility = 0
+    try:  # ParaView 5.10 on: the background is the palette's unless told
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    b = pv.Show(producer(bd[0]), view)
+    b.SetRepresentationType("Points")
+    pv.ColorBy(b, None)
+    b.AmbientColor = b.DiffuseColor = [0.55, 0.55, 0.55]
+    b.PointSize = 3.0
+    f = pv.Show(producer(fl[0]), view)
+    f.SetRepresentationType("Points")
+    f.PointSize = 9.0
+    f.RenderPointsAsSpheres = 1
+    pv.ColorBy(f, ("POINTS", "velocity", "Magnitude"))
+    f.RescaleTransferFunctionToDataRange(True, False)
+    lut = pv.GetColorTransferFunction("velocity")
+    lut.ApplyPreset("Turbo", True) or lut.ApplyPreset("Jet", True)
+    f.SetScalarBarVisibility(view, True)
+    bar = pv.GetScalarBar(lut, view)
+    bar.Title = "speed (m/s)"
+    bar.ComponentTitle = ""
+    bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
+    bar.WindowLocation = "Any Location"
+    bar.Position = [LEGEND_X + 0.02, 0.15]
+    bar.ScalarBarLength = 0.7
+    pv.Render(view)  # the first render resets the camera: set it after
+    # the camera: at the boundary's centre, looking down at 40 degrees from
+    # the south-south-west, far enough back for the whole boundary
+    p = points(bd[0])
+    lo, hi = p.min(0), p.max(0)
+    c = 0.5 * (lo + hi)
+    span = float(np.linalg.norm(hi - lo))
+    el, az = np.radians(40.0), np.radians(200.0)
+    d = np.array([np.cos(el) * np.sin(az), np.cos(el) * np.cos(az), np.sin(el)])
+    view.CameraFocalPoint = list(c)
+    view.CameraPosition = list(c + 1.45 * span * d)
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewAngle = 30.0
+    view.CameraParallelProjection = 0
+    pv.Render(view)
+    pv.SaveScreenshot(png, view, ImageResolution=list(SIZE),
+                      OverrideColorPalette="WhiteBackground", TransparentBackground=0)
+    pv.Delete(view)
+    pv.Delete(r)
+    if not os.path.isfile(png) or os.path.getsize(png) == 0:
+        return ["SaveScreenshot wrote no %s" % png], 0, 0, 0, 0, t
+    return ([],) + count(png) + (t,)
+
+
+def count(png):
+    """(width, height, pixels off the background, coloured pixels left of
+    the legend) of the PNG written."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    rd = vtkPNGReader()
+    rd.SetFileName(png)
+    rd.Update()
+    im = rd.GetOutput()
+    w, h, _ = im.GetDimensions()
+    a = vtk_to_numpy(im.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
+    bg = np.array([round(255 * x) for x in BACKGROUND])
+    off = int((np.abs(a - bg).max(2) > 8).sum())
+    coloured = (a.max(2) - a.min(2)) > 40  # grey has equal channels
+    fluid = int(coloured[:, : int(LEGEND_X * w)].sum())
+    return w, h, off, fluid
+
+
 def main(argv):
     if len(argv) < 2:
         sys.stderr.write(__doc__)
@@ -172,6 +283,23 @@ def main(argv):
                       "%d boundary points, coordinates with the origin within %g m" % (
                           kind, os.path.basename(xmf), len(times), times[0], times[-1],
                           want["n"], stress, want["nb"], TOL))
+        if want["dim"] == 3 and want["nb"]:
+            name = os.path.basename(xmf)
+            stem = name[: -len(".run.h5.xmf")] if name.endswith(".run.h5.xmf") else name
+            png = os.path.join(os.path.dirname(xmf), "paraview-%s.png" % stem)
+            bad, w, h, off, fluid, t = render(xmf, png)
+            if not bad and off < MIN_BACKGROUND_OFF * w * h:
+                bad.append("%d pixels off the background, fewer than %g%% of %dx%d" % (
+                    off, 100 * MIN_BACKGROUND_OFF, w, h))
+            if not bad and fluid < MIN_FLUID:
+                bad.append("%d coloured (fluid) pixels outside the legend, fewer than %d" % (
+                    fluid, MIN_FLUID))
+            if bad:
+                fail = 1
+                print("FAIL: render %s into %s: %s" % (name, png, "; ".join(bad)))
+            else:
+                print("ok: rendered %s at t = %.6g s into %s (%dx%d, %d non-background pixels, "
+                      "%d coloured fluid pixels)" % (name, t, png, w, h, off, fluid))
     return fail
 
 
