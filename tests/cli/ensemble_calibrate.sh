@@ -10,7 +10,7 @@ set -u
 B=${LSPH_BUILD:?}/tools
 S=${LSPH_SOURCE:?}
 . "$S/tests/cli/common.sh"
-[ "${LSPH_SANITIZED:-0}" = 1 ] && { echo "skipped under the sanitizers (33 member pipelines; its library code runs in cli_ensemble)"; exit 77; }
+[ "${LSPH_SANITIZED:-0}" = 1 ] && { echo "skipped under the sanitizers (33 member pipelines)"; exit 77; }
 cd "$T" || exit 1
 export OMP_NUM_THREADS=1
 E=$B/lsph-ensemble
