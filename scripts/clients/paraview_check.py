@@ -262,6 +262,59 @@ def count(png):
     return w, h, off, fluid
 
 
+def surface(h5path):
+    """The terrain grid of a run file (the one lsph-post's GeoTIFFs are
+    written on: /terrain/elevation with its geotransform) as a function
+    z(x, y), bilinear between cell centres; None without a grid."""
+    f = h5py.File(h5path, "r")
+    if "/terrain/elevation" not in f:
+        return None
+    z = f["/terrain/elevation"][()]
+    gt = f["/terrain/elevation"].attrs["geotransform"]
+
+    def at(x, y):
+        c = (x - gt[0]) / gt[1] - 0.5
+        r = (y - gt[3]) / gt[5] - 0.5
+        c0, r0 = np.floor(c).astype(int), np.floor(r).astype(int)
+        inside = (c0 >= 0) & (r0 >= 0) & (c0 + 1 < z.shape[1]) & (r0 + 1 < z.shape[0])
+        c0, r0 = np.clip(c0, 0, z.shape[1] - 2), np.clip(r0, 0, z.shape[0] - 2)
+        fc, fr = c - c0, r - r0
+        v = (z[r0, c0] * (1 - fc) * (1 - fr) + z[r0, c0 + 1] * fc * (1 - fr) +
+             z[r0 + 1, c0] * (1 - fc) * fr + z[r0 + 1, c0 + 1] * fc * fr)
+        return np.where(inside, v, np.nan)
+    return at, float(f.attrs["spacing"])
+
+
+def check_frame(xmf, h5path):
+    """ParaView's terrain points in the GeoTIFFs' frame: the surface layer's
+    points, as Xdmf3ReaderS shows them, lie between the DEM surface at their
+    (x, y) and one spacing below it (dem2bnd puts that layer dp/2 under the
+    surface, along the normal). A missing origin would put them hundreds of
+    metres off. Returns (bad, checked points, largest distance in dp)."""
+    s = surface(h5path)
+    if s is None:
+        return None
+    at, dp = s
+    r = open_reader("Xdmf3ReaderS", xmf)
+    r.UpdatePipelineInformation()
+    r.UpdatePipeline(float(r.TimestepValues[0]) if hasattr(r.TimestepValues, "__len__")
+                     else float(r.TimestepValues))
+    bd = [d for d in leaves(servermanager.Fetch(r)) if d.GetPointData().HasArray("kind")]
+    pv.Delete(r)
+    if len(bd) != 1:
+        return ["%d boundary blocks" % len(bd)], 0, float("nan")
+    p, layer = points(bd[0]), arrays(bd[0])["layer"]
+    p = p[layer == 0]
+    below = at(p[:, 0], p[:, 1]) - p[:, 2]
+    ok = np.isfinite(below)
+    if ok.sum() == 0:
+        return ["no surface-layer point over the grid"], 0, float("nan")
+    below = below[ok] / dp
+    bad = [] if (below.min() >= 0 and below.max() <= 1) else [
+        "surface-layer points %.3g..%.3g dp below the DEM, expected 0..1" % (below.min(), below.max())]
+    return bad, int(ok.sum()), float(below.max())
+
+
 def main(argv):
     if len(argv) < 2:
         sys.stderr.write(__doc__)
@@ -283,6 +336,16 @@ def main(argv):
                       "%d boundary points, coordinates with the origin within %g m" % (
                           kind, os.path.basename(xmf), len(times), times[0], times[-1],
                           want["n"], stress, want["nb"], TOL))
+        frame = check_frame(xmf, xmf[:-4] if xmf.endswith(".xmf") else xmf)
+        if frame is not None:
+            bad, nchecked, worst = frame
+            if bad:
+                fail = 1
+                print("FAIL: %s in the GeoTIFFs' frame: %s" % (os.path.basename(xmf), "; ".join(bad)))
+            else:
+                print("ok: %s in the GeoTIFFs' frame: %d surface-layer points between the DEM "
+                      "(/terrain/elevation, bilinear) and 1 dp below it (the deepest %.3g dp)" % (
+                          os.path.basename(xmf), nchecked, worst))
         if want["dim"] == 3 and want["nb"]:
             name = os.path.basename(xmf)
             stem = name[: -len(".run.h5.xmf")] if name.endswith(".run.h5.xmf") else name
