@@ -17,7 +17,12 @@ name without .xmf) is read with h5py for what the readers must show:
     only the elevation's) within 1e-6 m, bounds and every point, and id is
     0..N-1;
   - the boundary block has the rows of /boundary as points and cells, at
-    /boundary/position plus the origin within 1e-6 m.
+    /boundary/position plus the origin within 1e-6 m;
+  - on a run with a terrain grid (/terrain/elevation, the grid lsph-post's
+    GeoTIFFs are written on), the surface layer's points as Xdmf3ReaderS
+    shows them lie between the DEM's surface at their (x, y) and one spacing
+    below it: ParaView's coordinates are the GeoTIFFs' frame (a 50 m shift
+    of the grid fails it: 3.0-3.1 dp below, on the terrain run).
 Each 3D run with a boundary is also rendered at its last time step (read by
 Xdmf3ReaderS) into paraview-NAME.png beside its sidecar (NAME: the sidecar's
 name up to ".run.h5.xmf"): the boundary particles as small grey points, the
