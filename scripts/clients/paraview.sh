@@ -4,6 +4,8 @@
 # sidecar's structure without it.
 #
 #   scripts/clients/paraview.sh [OUTDIR]     (default: a temporary folder)
+#   scripts/clients/paraview.sh --study STUDY_DIR OUTDIR
+#                               (the run of a study instead: run.h5.xmf)
 #
 # Installs ParaView from Debian when pvpython is missing (paraview and
 # python3-paraview, as root or through sudo), builds (scripts/setup.sh),
@@ -47,6 +49,20 @@ scripts/setup.sh
 bin=$(cd "${LSPH_BUILD:-build}" && pwd)/tools
 src=$(pwd)
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
+
+# --study STUDY_DIR OUTDIR: check the run of a study (scripts/study.sh's
+# folder: run.h5 and its run.h5.xmf) instead of making small runs; the two
+# are copied into OUTDIR first, so the study's folder is only read and the
+# render lands in OUTDIR (paraview-run.png)
+if [ "${1:-}" = --study ]; then
+  [ $# -eq 3 ] || { say "usage: scripts/clients/paraview.sh --study STUDY_DIR OUTDIR"; exit 2; }
+  [ -f "$2/run.h5" ] && [ -f "$2/run.h5.xmf" ] ||
+    { say "$2: no run.h5 and run.h5.xmf (the folder scripts/study.sh leaves)"; exit 1; }
+  mkdir -p "$3"
+  cp "$2/run.h5" "$2/run.h5.xmf" "$3/"
+  cd "$3"
+  exec "${pv[@]}" "$src/scripts/clients/paraview_check.py" run.h5.xmf
+fi
 
 if [ $# -gt 0 ]; then
   out=$1

@@ -353,7 +353,8 @@ def main(argv):
                           os.path.basename(xmf), nchecked, worst))
         if want["dim"] == 3 and want["nb"]:
             name = os.path.basename(xmf)
-            stem = name[: -len(".run.h5.xmf")] if name.endswith(".run.h5.xmf") else name
+            stem = (name[: -len(".run.h5.xmf")] if name.endswith(".run.h5.xmf") else
+                    name[: -len(".h5.xmf")] if name.endswith(".h5.xmf") else name)
             png = os.path.join(os.path.dirname(xmf), "paraview-%s.png" % stem)
             bad, w, h, off, fluid, t = render(xmf, png)
             if not bad and off < MIN_BACKGROUND_OFF * w * h:
