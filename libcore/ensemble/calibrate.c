@@ -269,41 +269,19 @@ static int write_csv(const char *path, const calib *c, evaluation **rows, long n
   return LSPH_OK;
 }
 
-/* The folder: new, this study's, or (with overwrite) another's. */
+/* The folder: new, this study's, or (with overwrite) another's; never a
+ * sampled ensemble's. */
 static int prepare_dir(const lsph_calibrate_options *o, const char *study_text, char *dir,
                        const lsph_log *lg, lsph_error *e) {
+  static const char *const calibrate_remove[] = {"calibration.csv", "calibration_best.csv", NULL};
   char p[LSPH_PATH_LEN + 64];
-  if (mkdir(o->dir, 0777) && errno != EEXIST)
-    return lsph_fail(e, LSPH_EIO, "%s: %s", o->dir, strerror(errno));
-  char real[4096];
-  if (!realpath(o->dir, real) || strlen(real) >= LSPH_PATH_LEN)
-    return lsph_fail(e, LSPH_EIO, "%s: %s", o->dir, strerror(errno));
-  snprintf(dir, LSPH_PATH_LEN, "%s", real);
-  snprintf(p, sizeof p, "%s/samples.csv", dir);
+  snprintf(p, sizeof p, "%s/samples.csv", o->dir);
   if (!access(p, F_OK))
     return lsph_fail(e, LSPH_EUSAGE, "%s: holds a sampled ensemble (samples.csv); calibrate "
                      "into another folder", o->dir);
-  snprintf(p, sizeof p, "%s/study.toml", dir);
-  char *old = lsph_slurp(p, NULL);
-  int same = old && !strcmp(old, study_text);
-  free(old);
-  snprintf(p, sizeof p, "%s/members", dir);
-  int has_members = access(p, F_OK) == 0;
-  snprintf(p, sizeof p, "%s/calibration.csv", dir);
-  int has_csv = access(p, F_OK) == 0;
-  int st;
-  if ((has_members || has_csv) && !same) {
-    if (!o->overwrite)
-      return lsph_fail(e, LSPH_EUSAGE, "%s: holds the members of another study file (not %s); "
-                       "--overwrite replaces them", o->dir, o->study);
-    snprintf(p, sizeof p, "%s/members", dir);
-    if ((st = lsph_remove_tree(p, e))) return st;
-    snprintf(p, sizeof p, "%s/calibration.csv", dir);
-    if ((st = lsph_remove_tree(p, e))) return st;
-    snprintf(p, sizeof p, "%s/calibration_best.csv", dir);
-    if ((st = lsph_remove_tree(p, e))) return st;
-    lsph_logf(lg, LSPH_LOG_WARN, "%s: members of another study removed", o->dir);
-  }
+  int st = lsph_claim_study_dir(o->dir, o->study, study_text, o->overwrite, "calibration.csv",
+                                calibrate_remove, dir, lg, e);
+  if (st) return st;
   snprintf(p, sizeof p, "%s/members", dir);
   if (mkdir(p, 0777) && errno != EEXIST)
     return lsph_fail(e, LSPH_EIO, "%s: %s", p, strerror(errno));

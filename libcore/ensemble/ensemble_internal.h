@@ -17,6 +17,15 @@ int lsph_write_atomic(const char *path, const char *text, size_t len, int mode,
 
 /* Remove a file or folder tree (absent: fine). */
 int lsph_remove_tree(const char *path, lsph_error *e);
+/* The study folder arg (made if missing, its real path into dir, at most
+ * LSPH_PATH_LEN): new, this study's (its study.toml is study_text), or with
+ * overwrite another study's, whose members and the files named in
+ * remove[] (NULL-terminated) are removed first. record is the file besides
+ * members/ that marks a folder as holding a study's members (samples.csv,
+ * calibration.csv). */
+int lsph_claim_study_dir(const char *arg, const char *study, const char *study_text,
+                         int overwrite, const char *record, const char *const *remove,
+                         char *dir, const lsph_log *lg, lsph_error *e);
 /* The Makefile of a calibration folder (its members' values in
  * members/NNN/values.mk), malloc'd; post_options NULL for none. */
 char *lsph_calibration_makefile(const lsph_study *s, const char *programs, const char *dir,

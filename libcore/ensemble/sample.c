@@ -86,6 +86,37 @@ int lsph_remove_tree(const char *path, lsph_error *e) {
   return LSPH_OK;
 }
 
+int lsph_claim_study_dir(const char *arg, const char *study, const char *study_text,
+                         int overwrite, const char *record, const char *const *remove,
+                         char *dir, const lsph_log *lg, lsph_error *e) {
+  char p[LSPH_PATH_LEN + 64], real[PATH_MAX];
+  if (mkdir(arg, 0777) && errno != EEXIST) return lsph_fail(e, LSPH_EIO, "%s: %s", arg, strerror(errno));
+  if (!realpath(arg, real) || strlen(real) >= LSPH_PATH_LEN)
+    return lsph_fail(e, LSPH_EIO, "%s: %s", arg, strerror(errno));
+  snprintf(dir, LSPH_PATH_LEN, "%s", real);
+  snprintf(p, sizeof p, "%s/study.toml", dir);
+  char *old = lsph_slurp(p, NULL);
+  int same = old && !strcmp(old, study_text);
+  free(old);
+  snprintf(p, sizeof p, "%s/members", dir);
+  int has_members = access(p, F_OK) == 0;
+  snprintf(p, sizeof p, "%s/%s", dir, record);
+  int has_record = access(p, F_OK) == 0;
+  if (!(has_members || has_record) || same) return LSPH_OK;
+  if (!overwrite)
+    return lsph_fail(e, LSPH_EUSAGE, "%s: holds the members of another study file (not %s); "
+                     "--overwrite replaces them", arg, study);
+  int st;
+  snprintf(p, sizeof p, "%s/members", dir);
+  if ((st = lsph_remove_tree(p, e))) return st;
+  for (; *remove; remove++) {
+    snprintf(p, sizeof p, "%s/%s", dir, *remove);
+    if ((st = lsph_remove_tree(p, e))) return st;
+  }
+  lsph_logf(lg, LSPH_LOG_WARN, "%s: members of another study removed", arg);
+  return LSPH_OK;
+}
+
 /* Member i's value of input j as text (the table's cell). */
 static void cell(const lsph_ensemble_input *in, double u, char *out, size_t len) {
   double v = lsph_ensemble_value(in, u);
@@ -263,39 +294,14 @@ int lsph_ensemble_sample(const lsph_sample_options *o, const lsph_log *lg, lsph_
   size_t slen;
   char *study_text = lsph_slurp(o->study, &slen);
   if (!study_text) return lsph_fail(e, LSPH_EIO, "%s: %s", o->study, strerror(errno));
-  char p[LSPH_PATH_LEN + 64], dir[PATH_MAX];
+  char p[LSPH_PATH_LEN + 64], dir[LSPH_PATH_LEN];
   double *u = NULL;
   text csv = {0}, mk = {0}, sl = {0};
   /* the folder: new, this study's, or (with overwrite) another's */
-  if (mkdir(o->dir, 0777) && errno != EEXIST) {
-    st = lsph_fail(e, LSPH_EIO, "%s: %s", o->dir, strerror(errno));
+  static const char *const sample_remove[] = {"products", NULL};
+  if ((st = lsph_claim_study_dir(o->dir, o->study, study_text, o->overwrite, "samples.csv",
+                                 sample_remove, dir, lg, e)))
     goto done;
-  }
-  if (!realpath(o->dir, dir) || strlen(dir) >= LSPH_PATH_LEN) {
-    st = lsph_fail(e, LSPH_EIO, "%s: %s", o->dir, strerror(errno));
-    goto done;
-  }
-  snprintf(p, sizeof p, "%s/study.toml", dir);
-  char *old = lsph_slurp(p, NULL);
-  snprintf(p, sizeof p, "%s/members", dir);
-  int has_members = access(p, F_OK) == 0;
-  snprintf(p, sizeof p, "%s/samples.csv", dir);
-  int has_samples = access(p, F_OK) == 0;
-  int same = old && !strcmp(old, study_text);
-  free(old);
-  if ((has_members || has_samples) && !same) {
-    if (!o->overwrite) {
-      st = lsph_fail(e, LSPH_EUSAGE,
-                     "%s: holds the members of another study file (not %s); --overwrite "
-                     "replaces them", o->dir, o->study);
-      goto done;
-    }
-    snprintf(p, sizeof p, "%s/members", dir);
-    if ((st = lsph_remove_tree(p, e))) goto done;
-    snprintf(p, sizeof p, "%s/products", dir);
-    if ((st = lsph_remove_tree(p, e))) goto done;
-    lsph_logf(lg, LSPH_LOG_WARN, "%s: members of another study removed", o->dir);
-  }
   snprintf(p, sizeof p, "%s/slurm", dir);
   if (mkdir(p, 0777) && errno != EEXIST) {
     st = lsph_fail(e, LSPH_EIO, "%s: %s", p, strerror(errno));
