@@ -16,12 +16,13 @@
 #include <unistd.h>
 
 #include "lsph/ensemble.h"
+#include "plotter.h"
 #include "tool_common.h"
 
 static void usage(void) {
   printf(
       "Usage: lsph-ensemble sample STUDY.toml -o DIR [--overwrite] [-q]\n"
-      "       lsph-ensemble products DIR [-o OUTDIR] [-q]\n"
+      "       lsph-ensemble products DIR [-o OUTDIR] [--plots] [-q]\n"
       "       lsph-ensemble calibrate STUDY.toml -o DIR [--overwrite] [-q]\n"
       "Run a landslide study as an ensemble of members (docs/ensembles.md).\n"
       "\n"
@@ -38,7 +39,10 @@ static void usage(void) {
       "          DEM's CRS), members.csv, distributions.csv and sensitivity.csv.\n"
       "          Members that failed or did not run are counted and named\n"
       "          (stderr, members.csv, the rasters' metadata); probabilities are\n"
-      "          over the members that finished.\n"
+      "          over the members that finished. With --plots, a map of each\n"
+      "          probability over a hillshade of the terrain, with the release\n"
+      "          areas: probability_*.png (gnuplot), with its tables and\n"
+      "          variables file beside it.\n"
       "calibrate search the study's [calibration] inputs within their ranges\n"
       "          (NLopt, Nelder-Mead by default) for the best match of the\n"
       "          observed outline (the CSI, maximised) or run-out (|error|,\n"
@@ -50,6 +54,7 @@ static void usage(void) {
       "Options:\n"
       "  -o DIR              the study folder (sample, calibrate) or products folder\n"
       "      --overwrite, --force  sample, calibrate: replace another study's members\n"
+      "      --plots         products: draw the probability maps (needs gnuplot)\n"
       "  -q, --quiet         no informational messages\n"
       "  -h, --help          show this help and exit\n"
       "  -V, --version       show versions and exit\n"
@@ -107,22 +112,24 @@ static int run_member(void *user, const char *dir, const char *id, lsph_error *e
 
 int main(int argc, char **argv) {
   tool_init("ensemble");
-  enum { OPT_OVERWRITE = 256 };
+  enum { OPT_OVERWRITE = 256, OPT_PLOTS };
   static const struct option longopts[] = {
       {"overwrite", no_argument, NULL, OPT_OVERWRITE},
       {"force", no_argument, NULL, OPT_OVERWRITE},
+      {"plots", no_argument, NULL, OPT_PLOTS},
       {"quiet", no_argument, NULL, 'q'},
       {"help", no_argument, NULL, 'h'},
       {"version", no_argument, NULL, 'V'},
       {NULL, 0, NULL, 0}};
   const char *out = NULL;
-  int overwrite = 0, quiet = 0, c;
+  int overwrite = 0, plots = 0, quiet = 0, c;
   static const char shorts[] = ":o:qhV";
   tool_list_options(argc, argv, longopts, shorts);
   while ((c = getopt_long(argc, argv, shorts, longopts, NULL)) != -1) {
     switch (c) {
       case 'o': out = optarg; break;
       case OPT_OVERWRITE: overwrite = 1; break;
+      case OPT_PLOTS: plots = 1; break;
       case 'q': quiet = 1; break;
       case 'h': usage(); exit(0);
       case 'V': tool_print_version(); exit(0);
@@ -139,6 +146,7 @@ int main(int argc, char **argv) {
   const char *arg = argv[optind];
   lsph_log lg = tool_log(quiet);
   lsph_error e = {0};
+  if (plots && strcmp(cmd, "products")) tool_usage_error("--plots belongs to products");
   if (!strcmp(cmd, "sample")) {
     if (!out) tool_usage_error("sample: -o DIR is required");
     char programs[PATH_MAX];
@@ -150,6 +158,12 @@ int main(int argc, char **argv) {
   if (!strcmp(cmd, "products")) {
     if (overwrite) tool_usage_error("products: --overwrite belongs to sample");
     lsph_products_options o = {.dir = arg, .out = out};
+    tool_plotter plotter;
+    if (plots) { /* gnuplot and the scripts found before any work */
+      if (tool_plotter_init(&plotter, &e)) return tool_report(e.code, &e);
+      o.plot = tool_plotter_draw;
+      o.plot_ctx = &plotter;
+    }
     lsph_products_result r;
     int st = lsph_ensemble_products(&o, &r, &lg, &e);
     if (!st && r.failed)

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 
 #include "lsph/report.h"
-#include "post_plots.h"
+#include "plotter.h"
 #include "tool_common.h"
 
 static void usage(void) {
@@ -148,11 +148,11 @@ int main(int argc, char **argv) {
   lsph_log lg = tool_log(a.quiet);
   lsph_error e = {0};
   lsph_report r;
-  post_plotter plotter;
+  tool_plotter plotter;
   if (a.opt.plots_dir) { /* before any work: gnuplot and its scripts */
-    int st = post_plotter_init(&plotter, &e);
+    int st = tool_plotter_init(&plotter, &e);
     if (st) return tool_report(st, &e);
-    a.opt.plot = post_plotter_draw;
+    a.opt.plot = tool_plotter_draw;
     a.opt.plot_ctx = &plotter;
   }
   int st = lsph_post_run(in, &a.opt, &r, &lg, &e);

@@ -13,11 +13,8 @@
 #   outline_key, release_key, shade_key   the key's entries
 #   note1_text, note2_text, note3_text   the footnote's lines (the definitions)
 #   crs_text                   the CRS's name and EPSG code
-#   scale_m, scale_x, scale_y, scale_label   the scale bar: length (m),
-#            left end (CRS coordinates), its label
-#   north_text, north_note     what the north arrow points to, and where
-#            true north lies from it
 #   png_height                 the picture's height (pixels; 1100 wide)
+#   and the scale bar's and north arrow's variables (map_frame.gp)
 set terminal pngcairo size 1100, png_height noenhanced font ',10'
 set output out
 set title title_text."\n".figures_text font ',11'
@@ -35,22 +32,10 @@ set bmargin 8
 set label 1 note1_text at screen 0.02, screen 55.0 / png_height left font ',9'
 set label 2 note2_text at screen 0.02, screen 35.0 / png_height left font ',9'
 set label 6 note3_text at screen 0.02, screen 15.0 / png_height left font ',9'
-# the scale bar: a black bar over a white one, its length written above
-set object 1 rectangle from scale_x - 0.06 * scale_m, scale_y - 0.08 * scale_m \
-  to scale_x + 1.06 * scale_m, scale_y + 0.28 * scale_m front \
-  fillcolor rgb 'white' fillstyle solid 0.8 noborder
-set arrow 1 from scale_x, scale_y to scale_x + scale_m, scale_y nohead lw 4 lc rgb 'black' front
-set arrow 2 from scale_x, scale_y to scale_x, scale_y + 0.06 * scale_m nohead lw 2 front
-set arrow 3 from scale_x + scale_m, scale_y to scale_x + scale_m, scale_y + 0.06 * scale_m nohead lw 2 front
-set label 3 scale_label at scale_x + 0.5 * scale_m, scale_y + 0.16 * scale_m center front font ',11'
-# the north arrow (the map is north-up on the CRS's grid)
-set object 2 rectangle from graph 0.015, graph 0.765 to graph 0.115, graph 0.97 front \
-  fillcolor rgb 'white' fillstyle solid 0.8 noborder
-set arrow 4 from graph 0.065, graph 0.82 to graph 0.065, graph 0.92 head filled size \
-  screen 0.015, 25 lw 3 lc rgb 'black' front
-set label 4 'N' at graph 0.065, graph 0.945 center front font ',14'
-set label 5 north_text at graph 0.065, graph 0.805 center front font ',8'
-set label 7 north_note at graph 0.065, graph 0.78 center front font ',8'
+# the scale bar and the north arrow: map_frame.gp, beside this script
+here = ARG0[1:0]
+do for [i = 1:strlen(ARG0)] { if (ARG0[i:i] eq '/') { here = ARG0[1:i] } }
+load here.'map_frame.gp'
 # NaN cells stay in the table as points (drawn empty): 'with image' needs
 # the whole regular grid, and skipping them as missing shears the picture
 set autoscale fix

@@ -128,6 +128,86 @@ rc=$?
 check "products equal the members' rasters and figures recomputed in Python ($(tr '\n' ';' < verify1.out | head -c 300))" '[ $rc -eq 0 ]'
 mkdir keep && cp st/products/probability_*.tif keep/
 
+# ---- the probability maps (--plots) ----------------------------------------
+"$E" products st --plots -o plotted -q 2> plots.err
+rc=$?
+check "products --plots (exit 0)" '[ $rc -eq 0 ] && [ ! -s plots.err ]'
+cat > verify_maps.py <<'PYEOF'
+"""The maps' tables against the rasters and GDAL: every cell of a
+probability raster above 0 inside the map's window is a row of NAME_map.tsv
+with its value (written to 6 digits: the test's probabilities are k/4,
+exact); every other row is NaN; the hillshade column is gdaldem's
+hillshade of the DEM (Horn, -compute_edges) at that cell; release.tsv holds
+both releases' footprints (each the alpha shape of a member's initial mass);
+the vars file names what is mapped."""
+import math, os, re, sys
+import numpy as np
+from osgeo import gdal
+gdal.UseExceptions()
+d = sys.argv[1]
+hs = gdal.DEMProcessing("/vsimem/hs.tif", "slope.tif", "hillshade", computeEdges=True)
+shade, sgt = hs.GetRasterBand(1).ReadAsArray().astype(float), hs.GetGeoTransform()
+names = sorted(f[:-4] for f in os.listdir(d) if f.endswith(".tif"))
+assert len(names) == 5, names
+for name in names:
+    ds = gdal.Open(os.path.join(d, name + ".tif"))
+    p, gt = ds.GetRasterBand(1).ReadAsArray().astype(float), ds.GetGeoTransform()
+    p[p == ds.GetRasterBand(1).GetNoDataValue()] = np.nan
+    rows = [l.split("\t") for l in open(os.path.join(d, name + "_map.tsv")) if l.strip() and l[0] != "#"]
+    xy = {}
+    for x, y, s, v in rows:
+        x, y, s, v = float(x), float(y), float(s), float(v)
+        c, r = int(math.floor((x - gt[0]) / gt[1])), int(math.floor((y - gt[3]) / gt[5]))
+        want = p[r, c] if 0 <= r < p.shape[0] and 0 <= c < p.shape[1] else math.nan
+        if not want > 0:
+            want = math.nan
+        assert (math.isnan(v) and math.isnan(want)) or v == want, (name, x, y, v, want)
+        sc, sr = int(math.floor((x - sgt[0]) / sgt[1])), int(math.floor((y - sgt[3]) / sgt[5]))
+        assert abs(s - shade[sr, sc]) <= 5e-4 * max(1, shade[sr, sc]), (name, x, y, s, shade[sr, sc])
+        xy[(round(x, 6), round(y, 6))] = v
+    for r in range(p.shape[0]):
+        for c in range(p.shape[1]):
+            if p[r, c] > 0:
+                k = (round(gt[0] + (c + 0.5) * gt[1], 6), round(gt[3] + (r + 0.5) * gt[5], 6))
+                assert xy.get(k) == p[r, c], (name, "cell", r, c, "missing from the map")
+    v = open(os.path.join(d, name + "_vars.gp")).read()
+    assert "figures_text = '4 members: 4 finished, 0 did not" in v, v
+    what = "reaches a cell" if name == "probability_reach" else "exceeds"
+    assert re.search("title_text = 'Probability that the .*%s" % what, v), (name, v)
+    print("%s: %d rows, %d coloured, equal" % (name, len(rows), sum(not math.isnan(x) for x in xy.values())))
+rings, cur = [], []
+for l in open(os.path.join(d, "release.tsv")):
+    if l[0] == "#":
+        continue
+    if not l.strip():
+        if cur:
+            rings.append(cur)
+        cur = []
+        continue
+    cur.append(tuple(map(float, l.split())))
+boxes = sorted((min(x for x, _ in r), min(y for _, y in r), max(x for x, _ in r), max(y for _, y in r)) for r in rings)
+# the releases' 16 m squares filled at dp = 2 m: particle centres 1 m inside
+want = [(x0 + 1, 5000023, x0 + 15, 5000037) for x0 in (600014, 600024)]
+assert len(boxes) == 2 and all(abs(a - b) < 1e-6 for bx, w in zip(boxes, want) for a, b in zip(bx, w)), boxes
+print("release.tsv: both releases")
+PYEOF
+$PY verify_maps.py plotted > maps.out 2>&1
+rc=$?
+check "the maps' tables: the rasters' probabilities, GDAL's hillshade, both release footprints ($(tr '\n' ';' < maps.out | head -c 300))" '[ $rc -eq 0 ]'
+ph=$(sed -n 's/^png_height = //p' plotted/probability_reach_vars.gp)
+pngs=""
+for f in plotted/probability_*.png; do pngs="$pngs $f:1100x${ph:-0}"; done
+check "five whole probability map PNGs" \
+  '[ "$(ls plotted/probability_*.png | wc -l)" = 5 ] && $PY "$S/tests/cli/png_check.py" $pngs'
+check "a map redraws from its variables file" \
+  '(cd plotted && gnuplot -e "load '"'"'probability_reach_vars.gp'"'"'; out='"'"'../redrawn.png'"'"'" \
+     "$S/scripts/plots/probability.gp") && cmp -s redrawn.png plotted/probability_reach.png'
+PATH=/nonexistent "$E" products st --plots -o noplot -q 2> noplot.err
+rc=$?
+check "--plots without gnuplot: one line, exit 1, nothing written" \
+  '[ $rc -eq 1 ] && [ "$(wc -l < noplot.err)" = 1 ] && grep -q "gnuplot: not found on PATH" noplot.err && [ ! -e noplot ] && [ ! -e noplot.tmp ]'
+check "--plots belongs to products" '"$E" sample study.toml -o st --plots -q 2> /dev/null; [ $? -eq 2 ]'
+
 # ---- a failed member ------------------------------------------------------
 rm -f st/members/003/done st/members/003/run.h5
 make -C st member-003 LSPH=/nonexistent/ > fail.out 2>&1

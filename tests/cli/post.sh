@@ -164,7 +164,7 @@ PY
     bad "missing scripts message: $(cat "$T/err")"
 fi
 # the library runs no program (issue 22): liblsph imports none of the calls
-# that start one; lsph-post does (tools/post_plots.c)
+# that start one; lsph-post does (tools/plotter.c)
 LIB="$LSPH_BUILD/libcore/liblsph.so"
 if [ -f "$LIB" ] && command -v nm >/dev/null; then
   runs=$(nm -D --undefined-only "$LIB" | awk '{ print $NF }' |

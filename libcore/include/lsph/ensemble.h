@@ -12,6 +12,7 @@
 #include <stdint.h>
 
 #include "lsph/log.h"
+#include "lsph/report.h"
 #include "lsph/status.h"
 
 #ifdef __cplusplus
@@ -168,6 +169,9 @@ int lsph_ensemble_sample(const lsph_sample_options *o, const lsph_log *lg, lsph_
 typedef struct lsph_products_options {
   const char *dir;   /* the study folder */
   const char *out;   /* NULL: DIR/products */
+  lsph_plot_fn plot; /* non-NULL: a probability map PNG beside each raster
+                        (lsph_probability_maps_draw), drawn through plot */
+  void *plot_ctx;    /* passed to plot */
 } lsph_products_options;
 
 typedef struct lsph_products_result {

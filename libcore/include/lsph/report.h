@@ -21,8 +21,10 @@
 
 #include <stddef.h>
 
+#include "lsph/grid.h"
 #include "lsph/log.h"
 #include "lsph/status.h"
+#include "lsph/vectors.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -111,6 +113,29 @@ int lsph_post_run(const char *input, const lsph_post_options *o, lsph_report *r,
 /* The report as text: one JSON object (json != 0) or `key<TAB>value<TAB>unit`
  * lines. malloc'd; NULL when out of memory. */
 char *lsph_report_format(const lsph_report *r, int json);
+
+/* One probability map of an ensemble (lsph-ensemble products --plots,
+ * docs/ensembles.md): a probability raster drawn over a hillshade. */
+typedef struct lsph_probability_map {
+  const lsph_grid *probability; /* 0..1; NaN where no member's grid covers a cell */
+  const char *name;             /* NAME.png, NAME_vars.gp, NAME_map.tsv */
+  const char *title;            /* the title's first line: what the probability is of */
+  const char *figures;          /* its second line: the members counted */
+  const char *note;             /* the footnote's first line */
+} lsph_probability_map;
+
+/* Draw maps[0..n-1] into dir (which must exist) through plot, each over the
+ * hillshade of terrain (an elevation grid in the maps' CRS) with the
+ * release polygons (in that CRS; NULL or empty: none drawn), on one window
+ * for all: every cell of maps[0] above 0 and the releases, with a margin of
+ * a sixth (at least 3 cells), within the terrain. The tables (NAME_map.tsv:
+ * x, y, hillshade, probability, NaN where no member reached; release.tsv)
+ * and variables files are written beside the PNGs, through temporary names
+ * renamed when all are drawn; a failure leaves none of them. */
+int lsph_probability_maps_draw(const lsph_probability_map *maps, size_t n,
+                               const lsph_grid *terrain, const lsph_polygons *release,
+                               const char *dir, lsph_plot_fn plot, void *plot_ctx,
+                               lsph_error *e);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,5 @@
-/* lsph-post's pictures through gnuplot (post_plots.h). */
-#include "post_plots.h"
+/* The tools' pictures through gnuplot (plotter.h). */
+#include "plotter.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -12,7 +12,8 @@
 
 #include "plots_config.h"
 
-static const char *const scripts[] = {"deposit.gp", "profile.gp", "motion.gp", "energy.gp"};
+static const char *const scripts[] = {"deposit.gp", "profile.gp",  "motion.gp",
+                                      "energy.gp",  "probability.gp", "map_frame.gp"};
 
 static int find_gnuplot(char *buf, size_t len, lsph_error *e) {
   const char *path = getenv("PATH");
@@ -35,7 +36,7 @@ static int find_gnuplot(char *buf, size_t len, lsph_error *e) {
                    "gnuplot: not found on PATH (install gnuplot-nox, or leave out --plots)");
 }
 
-int post_plotter_init(post_plotter *pl, lsph_error *e) {
+int tool_plotter_init(tool_plotter *pl, lsph_error *e) {
   memset(pl, 0, sizeof *pl);
   int st = find_gnuplot(pl->gnuplot, sizeof pl->gnuplot, e);
   if (st) return st;
@@ -55,8 +56,8 @@ int post_plotter_init(post_plotter *pl, lsph_error *e) {
   return LSPH_OK;
 }
 
-int post_plotter_draw(void *ctx, const lsph_plot_job *job, lsph_error *e) {
-  const post_plotter *pl = ctx;
+int tool_plotter_draw(void *ctx, const lsph_plot_job *job, lsph_error *e) {
+  const tool_plotter *pl = ctx;
   char script[4200];
   snprintf(script, sizeof script, "%s/%s", pl->scripts, job->script);
   int fd[2];
