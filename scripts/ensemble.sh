@@ -40,7 +40,7 @@ say "one member at $spacing m, by lsph-run --dry-run:"
 sed 's/^/    /' "$probe/dry-run.txt" >&2
 est=$(sed -n 's/^estimated wall: *\([0-9.]*\) s.*/\1/p' "$probe/dry-run.txt")
 [ -n "$est" ] && say "$(awk -v e="$est" -v n="$members" -v j="$jobs" 'BEGIN {
-  printf "so %d members on %d cores: at most %.0f min (each to the cap; a member at rest stops sooner)", n, j, e * n / j / 60 }')"
+  printf "so %d members on %d cores: about %.0f min at the first step'"'"'s cost, each to the cap (a flowing mass meets more terrain a step; a member at rest stops before the cap)", n, j, e * n / j / 60 }')"
 
 mkdir -p "$(dirname "$out")"
 start=$(date +%s)

@@ -39,11 +39,13 @@ set label 2 note2_text at screen 0.02, screen 15.0 / png_height left font ',9'
 here = ARG0[1:0]
 do for [i = 1:strlen(ARG0)] { if (ARG0[i:i] eq '/') { here = ARG0[1:i] } }
 load here.'map_frame.gp'
-# NaN cells stay in the table as points (drawn empty), as in deposit.gp
+# NaN cells stay in the table as points (drawn empty), as in deposit.gp;
+# the release's dashes on a white casing, to show on the dark classes
 set autoscale fix
 shade(c) = strcol(c) eq 'nan' ? 255 : column(c)
 plot map using 1:2:(shade(3)):(shade(3)):(shade(3)) with rgbimage notitle, \
      map using 1:2:4 with image notitle, \
      keyentry with boxes fillcolor rgb '#a0a0a0' fillstyle solid title shade_key, \
+     release using 1:2 with lines lw 4 lc rgb 'white' notitle, \
      release using 1:2 with lines lw 2 dt 2 lc rgb '#006d2c' \
        title (has_release ? release_key : 'release: not drawn (its file could not be read)')
