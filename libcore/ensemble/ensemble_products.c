@@ -15,31 +15,13 @@
 #include <unistd.h>
 
 #include "ensemble_internal.h"
-#include "lsph/cgal_shim.h"
+#include "products_internal.h"
 #include "lsph/gis_write.h"
 #include "lsph/grid_io.h"
-#include "lsph/pipefile.h"
-#include "lsph/report.h"
-#include "lsph/vectors.h"
 
-#define NFIG 4
 static const char *fig_key[NFIG] = {"runout_m", "h_over_l", "deposit_area_m2", "deposit_volume_m3"};
 static const char *fig_unit[NFIG] = {"m", "1", "m2", "m3"};
-#define NQ 3
 static const char *q_name[NQ] = {"max_depth", "max_speed", "max_pressure"};
-
-typedef struct member {
-  int ok;
-  char reason[256];
-  double fig[NFIG];
-} member;
-
-typedef struct table {
-  int ncols;
-  char names[LSPH_ENSEMBLE_MAX_INPUTS][32];
-  long nrows;
-  double *code; /* nrows x ncols: numbers, or a choice's index */
-} table;
 
 /* The samples.csv of the folder; a choice's cell is coded by its place in
  * the study's values (files by their base name). */
@@ -216,23 +198,6 @@ static int set_metadata(const char *path, const char *const *kv, lsph_error *e) 
   return st;
 }
 
-/* What the products are made from. */
-typedef struct ensemble {
-  const char *dir;
-  lsph_study s;
-  table t;
-  long n;
-  int w;
-  member *m;
-  lsph_grid *q[NQ]; /* per member: max_depth, max_speed, max_pressure */
-  long *off;        /* per member: its column and row offsets in the union */
-  lsph_grid u;      /* the union grid */
-  lsph_products_result *res;
-  int nprob;        /* the probability rasters, the reach first */
-  lsph_grid prob[1 + 3 * LSPH_ENSEMBLE_MAX_THRESHOLDS];
-  char prob_name[1 + 3 * LSPH_ENSEMBLE_MAX_THRESHOLDS][96];
-  char prob_what[1 + 3 * LSPH_ENSEMBLE_MAX_THRESHOLDS][160];
-} ensemble;
 
 /* Every member's status, figures and (when it finished) rasters. */
 static int read_members(ensemble *x, lsph_error *e) {
@@ -477,106 +442,6 @@ done:
   return st;
 }
 
-/* The terrain under the maps: /terrain/elevation of the first finished
- * member's terrain.h5 (its run.h5 when that is gone). */
-static int read_terrain(const ensemble *x, lsph_grid *g, lsph_error *e) {
-  long i = 0;
-  while (!x->m[i].ok) i++;
-  char p[LSPH_PATH_LEN + 64];
-  const char *names[] = {"terrain.h5", "run.h5"};
-  for (int k = 0; k < 2; k++) {
-    snprintf(p, sizeof p, "%s/members/%0*ld/%s", x->dir, x->w, i, names[k]);
-    if (access(p, R_OK) && k == 0) continue;
-    lsph_file *f;
-    int st = lsph_file_load(p, &f, e);
-    if (st) return st;
-    st = lsph_file_read_grid(f, "/terrain/elevation", g, e);
-    lsph_file_close(f);
-    return st;
-  }
-  return LSPH_OK;
-}
-
-/* The release areas as the members seeded them: the alpha shape (radius
- * 2 dp, as lsph-post draws a run's release) of the initial mass in the
- * seeded.h5 of the first finished member of each release (the run file
- * keeps no release polygon; the study's own paths may not have travelled
- * with the folder). One that cannot be read is left out with a warning. */
-static void add_release(const ensemble *x, long i, lsph_polygons *out, const lsph_log *lg) {
-  char p[LSPH_PATH_LEN + 64];
-  snprintf(p, sizeof p, "%s/members/%0*ld/seeded.h5", x->dir, x->w, i);
-  lsph_file *f = NULL;
-  lsph_meta meta = {0};
-  lsph_fluid fl = {0};
-  lsph_polygons one = {0};
-  lsph_error pe = {0};
-  double area;
-  int st = lsph_file_load(p, &f, &pe);
-  if (!st) st = lsph_file_get_meta(f, &meta, &pe);
-  if (!st) st = lsph_file_read_fluid(f, "/fluid", &fl, &pe);
-  if (!st)
-    st = lsph_cgal_alpha_outline(fl.x, fl.y, fl.n, 2.0 * meta.spacing, &one, &area, &pe);
-  lsph_polygon *grown = st ? NULL : realloc(out->p, (out->n + one.n) * sizeof *grown);
-  if (st || (one.n && !grown)) {
-    lsph_logf(lg, LSPH_LOG_WARN, "the maps leave out a release area: %s",
-              st ? pe.msg : "out of memory");
-    lsph_polygons_free(&one);
-  } else {
-    for (size_t k = 0; k < one.n; k++) /* local to CRS coordinates */
-      for (size_t v = 0; v < one.p[k].ring_start[one.p[k].nrings]; v++) {
-        one.p[k].x[v] += meta.origin[0];
-        one.p[k].y[v] += meta.origin[1];
-      }
-    if (one.n) {
-      out->p = grown;
-      memcpy(out->p + out->n, one.p, one.n * sizeof *one.p);
-      out->n += one.n;
-    }
-    free(one.p); /* its polygons' arrays now belong to out */
-  }
-  lsph_fluid_free(&fl);
-  lsph_meta_free(&meta);
-  if (f) lsph_file_close(f);
-}
-
-static void read_releases(const ensemble *x, lsph_polygons *out, const lsph_log *lg) {
-  int col = -1, nrel = 1;
-  for (int j = 0; j < x->s.ninputs; j++)
-    if (x->s.input[j].param == LSPH_PARAM_RELEASE) col = j, nrel = x->s.input[j].nchoices;
-  for (int c = 0; c < nrel; c++)
-    for (long i = 0; i < x->n; i++)
-      if (x->m[i].ok && (col < 0 || x->t.code[i * x->t.ncols + col] == c)) {
-        add_release(x, i, out, lg);
-        break;
-      }
-}
-
-/* A probability map PNG beside each raster (lsph_probability_maps_draw). */
-static int write_maps(const ensemble *x, const char *tmpdir,
-                      const lsph_products_options *o, const lsph_log *lg, lsph_error *e) {
-  lsph_grid terrain = {0};
-  int st = read_terrain(x, &terrain, e);
-  if (st) return st;
-  lsph_polygons rel = {0};
-  read_releases(x, &rel, lg);
-  char figures[256], note[512];
-  const lsph_products_result *r = x->res;
-  snprintf(figures, sizeof figures, "%ld members: %ld finished, %ld did not (%s sampling, seed %llu)",
-           r->members, r->ok, r->failed, x->s.saltelli ? "Saltelli" : "Latin hypercube",
-           (unsigned long long)x->s.seed);
-  snprintf(note, sizeof note,
-           "A cell's probability: the members whose maximum there exceeds the threshold / the "
-           "%ld members that finished. Did not finish: %.200s.", r->ok, r->failed_list);
-  lsph_probability_map maps[1 + 3 * LSPH_ENSEMBLE_MAX_THRESHOLDS];
-  for (int k = 0; k < x->nprob; k++)
-    maps[k] = (lsph_probability_map){&x->prob[k], x->prob_name[k], x->prob_what[k], figures, note};
-  st = lsph_probability_maps_draw(maps, (size_t)x->nprob, &terrain, &rel, tmpdir, o->plot,
-                                  o->plot_ctx, e);
-  lsph_polygons_free(&rel);
-  lsph_grid_free(&terrain);
-  return st;
-}
-
 int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result *res,
                            const lsph_log *lg, lsph_error *e) {
   memset(res, 0, sizeof *res);
@@ -612,7 +477,8 @@ int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result 
   }
   made_tmp = 1;
   if ((st = write_rasters(&x, tmpdir, e)) || (st = write_tables(&x, tmpdir, e))) goto done;
-  if (o->plot && (st = write_maps(&x, tmpdir, o, lg, e))) goto done;
+  if (o->plot && (st = products_write_maps(&x, tmpdir, o->plot, o->plot_ctx, lg, e)))
+    goto done;
   nftw(out, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
   if (rename(tmpdir, out)) {
     st = lsph_fail(e, LSPH_EIO, "%s: %s", out, strerror(errno));
