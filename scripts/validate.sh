@@ -353,10 +353,14 @@ for c in $all_cases; do
   gnuplot -e "datafile='$out/chart-$c.tsv'; front='$out/pareto-$c.tsv'; outfile='$out/validation-$c.png'; casename='$(head -1 "$out/chart-$c.title")'; threads='$threads'" \
     "$src/scripts/validation/chart.gp"
 done
-if [[ -s $out/column-runout.tsv ]]; then # run-out and height against a, per spacing
-  gnuplot -e "datafile='$out/column-runout.tsv'; outfile='$out/validation-column.png'; dps='$(sed -n 's/^# dp \([^:]*\):.*/\1/p' "$out/column-runout.tsv" | tr '\n' ' ')'" \
+# run-out and height against a, per spacing: the default options, and the
+# elasto-plastic model of rung 8
+for m in "" -elastoplastic; do
+  [[ -s $out/column-runout$m.tsv ]] || continue
+  model=$([[ -z $m ]] && echo "default options" || echo "--rheology ${m#-}")
+  gnuplot -e "datafile='$out/column-runout$m.tsv'; outfile='$out/validation-column$m.png'; model='$model'; dps='$(sed -n 's/^# dp \([^:]*\):.*/\1/p' "$out/column-runout$m.tsv" | tr '\n' ' ')'" \
     "$src/scripts/validation/column.gp"
-fi
+done
 imp_fine=$out/runs/impact-2d-0.0075-cubic
 if [[ -s $imp_fine-friction.pressure.tsv && -s $imp_fine-free-slip.pressure.tsv ]]; then
   gnuplot -e "fric='$imp_fine-friction.pressure.tsv'; slip='$imp_fine-free-slip.pressure.tsv'; outfile='$out/validation-impact.png'" \

@@ -1,11 +1,12 @@
 # Granular column collapse: run-out and final height against the aspect
 # ratio (log axes), lsph per spacing against Lube et al. 2005.
-# gnuplot -e "datafile='column-runout.tsv'; outfile='x.png'; dps='0.0125 0.00625'" column.gp
+# gnuplot -e "datafile='column-runout.tsv'; outfile='x.png'; model='default options'; dps='0.0125 0.00625'" column.gp
 # datafile: one block per spacing, coarse to fine, of: a runout height;
-# dps: the spacings (m) of the blocks, in the same order.
+# dps: the spacings (m) of the blocks, in the same order; model: the runs'
+# options, for the title.
 set terminal pngcairo size 1200,550 font ",10"
 set output outfile
-set multiplot layout 1,2 title "Granular column collapse (2D, default options) against Lube et al. 2005"
+set multiplot layout 1,2 title "Granular column collapse (2D, ".model.") against Lube et al. 2005"
 set logscale xy
 set xlabel "aspect ratio a = H0/L0"
 set grid

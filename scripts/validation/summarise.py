@@ -112,17 +112,21 @@ def column_fits(rows):
     return out
 
 
-def write_column_chart(rows, out):
+def write_column_chart(rows, out, model=None):
     """OUTDIR/column-runout.tsv: one block per spacing of the default runs,
-    'a runout height'; nothing when no column run is there."""
+    'a runout height'; with model (an options prefix, 'elastoplastic': the
+    rung-8 runs), OUTDIR/column-runout-MODEL.tsv of that model's runs.
+    Nothing when no such column run is there."""
     pts = defaultdict(list)
     for r in rows:
-        if r["case"] != "column" or r.get("derived") or not is_default(r["options"]):
+        if r["case"] != "column" or r.get("derived"):
+            continue
+        if not (r["options"].split("/")[0] == model if model else is_default(r["options"])):
             continue
         base, asp = split_aspect(r["options"])
         if asp is not None:
             pts[r["dp"]].append((asp, r["metric"], r["value"]))
-    path = os.path.join(out, "column-runout.tsv")
+    path = os.path.join(out, "column-runout%s.tsv" % ("-" + model if model else ""))
     if not pts:
         if os.path.exists(path):
             os.remove(path)
@@ -221,6 +225,7 @@ def main():
     rows += column_fits(rows)
     rows += flume_trends(rows)
     write_column_chart(rows, a.out)
+    write_column_chart(rows, a.out, "elastoplastic")
     write_flume_chart(rows, a.out)
     md = []
     total = sum(r["wall_s"] for r in runs.values())
