@@ -36,6 +36,7 @@ unit_tests = {
   'pipefile': 'unit/test_pipefile.c',
   'accuracy': 'unit/test_accuracy.c',
   'run_options': 'unit/test_run_options.c',
+  'seed_cli': 'unit/test_seed_cli.c',
   'ensemble_lhs': 'unit/test_ensemble_lhs.c',
 }
 foreach name, src : unit_tests

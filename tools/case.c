@@ -55,9 +55,15 @@ static void help(void) {
       "  --dp M               particle spacing (0.05)\n"
       "  --width M, --height M, --length M, --column M, --angle DEG\n"
       "  --aspect A           column height over width, H0/L0 > 0 (2; column)\n"
-      "  --wall-height M      height of the measuring wall, > 0 (0.15; flume)\n"
-      "  --density KG_M3 --viscosity PA_S --cohesion PA --friction-angle DEG\n"
-      "                       the material (water: 1000, 0, 0, 0)\n"
+      "  --wall-height M      height of the measuring wall, > 0 (0.15; flume)\n");
+  /* the material's options, a row each of lsph/material_values.h */
+  const lsph_material_value *v = lsph_material_values();
+  printf(" ");
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) printf(" --%s %s", v[k].option, v[k].meta);
+  printf("\n                       the material (water:");
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) printf("%s %g", k ? "," : "", v[k].dflt);
+  printf(")\n");
+  printf(
       "  --layers N           boundary layers of every wall and plate (3)\n"
       "  --no-fluid           write the boundary only (an unseeded file)\n"
       "  --help, --version\n"
@@ -79,19 +85,27 @@ int main(int argc, char **argv) {
   int dim = 2, no_fluid = 0, layers = 3;
   double dp = 0.05, width = -1, height = -1, length = -1, column = 0.5, angle = 30, aspect = 2;
   double wall_height = 0.15;
-  lsph_material m = {"water", 1000, 0, 0, 0};
+  lsph_material m; /* water: the table's defaults */
+  lsph_material_defaults(&m);
+  snprintf(m.name, sizeof m.name, "water");
   const char *out = NULL;
-  enum { O_DIM = 256, O_DP, O_W, O_H, O_L, O_COL, O_ANG, O_ASP, O_WH, O_RHO, O_MU, O_C, O_PHI, O_LAY, O_NOF, O_HELP, O_VER };
-  static const struct option opts[] = {
+  enum { O_DIM = 256, O_DP, O_W, O_H, O_L, O_COL, O_ANG, O_ASP, O_WH, O_LAY, O_NOF, O_HELP, O_VER,
+         O_VALUE /* + k: row k of the material table */ };
+  static const struct option fixed[] = {
       {"output", required_argument, 0, 'o'}, {"dim", required_argument, 0, O_DIM},
       {"dp", required_argument, 0, O_DP}, {"width", required_argument, 0, O_W},
       {"height", required_argument, 0, O_H}, {"length", required_argument, 0, O_L},
       {"column", required_argument, 0, O_COL}, {"angle", required_argument, 0, O_ANG},
       {"aspect", required_argument, 0, O_ASP}, {"wall-height", required_argument, 0, O_WH},
-      {"density", required_argument, 0, O_RHO}, {"viscosity", required_argument, 0, O_MU},
-      {"cohesion", required_argument, 0, O_C}, {"friction-angle", required_argument, 0, O_PHI},
       {"layers", required_argument, 0, O_LAY}, {"no-fluid", no_argument, 0, O_NOF}, {"help", no_argument, 0, O_HELP},
-      {"version", no_argument, 0, O_VER}, {0, 0, 0, 0}};
+      {"version", no_argument, 0, O_VER}};
+  const size_t nfixed = sizeof fixed / sizeof *fixed;
+  struct option opts[sizeof fixed / sizeof *fixed + LSPH_MATERIAL_NVALUES + 1];
+  memcpy(opts, fixed, sizeof fixed);
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++)
+    opts[nfixed + k] = (struct option){lsph_material_values()[k].option, required_argument, 0,
+                                       O_VALUE + (int)k};
+  opts[nfixed + LSPH_MATERIAL_NVALUES] = (struct option){0, 0, 0, 0};
   int ch;
   static const char shorts[] = "o:";
   tool_list_options(argc, argv, opts, shorts);
@@ -114,17 +128,20 @@ int main(int argc, char **argv) {
       case O_WH: wall_height = tool_parse_double("--wall-height", optarg);
         if (!(wall_height > 0)) tool_usage_error("--wall-height: must be positive");
         break;
-      case O_RHO: m.density = tool_parse_double("--density", optarg); break;
-      case O_MU: m.viscosity = tool_parse_double("--viscosity", optarg); break;
-      case O_C: m.cohesion = tool_parse_double("--cohesion", optarg); break;
-      case O_PHI: m.friction_angle_deg = tool_parse_double("--friction-angle", optarg); break;
       case O_LAY: layers = (int)tool_parse_long("--layers", optarg);
         if (layers < 1 || layers > 20) tool_usage_error("--layers: must be 1 to 20");
         break;
       case O_NOF: no_fluid = 1; break;
       case O_HELP: help(); return 0;
       case O_VER: tool_print_version(); return 0;
-      default: tool_usage_error("unknown or incomplete option '%s'", argv[optind - 1]);
+      default:
+        if (ch >= O_VALUE && ch < O_VALUE + LSPH_MATERIAL_NVALUES) { /* --density, ... */
+          char name[80];
+          snprintf(name, sizeof name, "--%s", opts[nfixed + (size_t)(ch - O_VALUE)].name);
+          *lsph_material_at(&m, (size_t)(ch - O_VALUE)) = tool_parse_double(name, optarg);
+          break;
+        }
+        tool_usage_error("unknown or incomplete option '%s'", argv[optind - 1]);
     }
   }
   if (optind >= argc) tool_usage_error("give a scene: tank, dam-break, incline, column, channel, film or flume");

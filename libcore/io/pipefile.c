@@ -974,17 +974,14 @@ int lsph_file_write_materials(lsph_file *f, const lsph_materials *t, lsph_error 
     }
     H5Tclose(st64);
   }
-#define COLUMN(field, path, units, desc)                                              \
-  if (!st) {                                                                          \
-    for (size_t i = 0; i < n; i++) col[i] = t->m[i].field;                            \
-    st = lsph_file_write_array(f, path, LSPH_F64, 1, d1, col, units, desc, e);         \
+  const lsph_material_value *v = lsph_material_values();
+  for (size_t k = 0; !st && k < LSPH_MATERIAL_NVALUES; k++) { /* a column per value */
+    char path[96];
+    snprintf(path, sizeof path, "/materials/%s", v[k].key);
+    for (size_t i = 0; i < n; i++) col[i] = lsph_material_get(&t->m[i], k);
+    st = lsph_file_write_array(f, path, LSPH_F64, 1, d1, col, v[k].file_units,
+                               v[k].description, e);
   }
-  COLUMN(density, "/materials/density", "kg/m^3", "bulk density rho");
-  COLUMN(viscosity, "/materials/viscosity", "Pa s", "Bingham viscosity mu_B");
-  COLUMN(cohesion, "/materials/cohesion", "Pa", "cohesion c");
-  COLUMN(friction_angle_deg, "/materials/friction_angle", "degree",
-         "internal friction angle phi");
-#undef COLUMN
   free(col);
   free(names);
   return st;
@@ -994,7 +991,10 @@ int lsph_file_read_materials(lsph_file *f, lsph_materials *t, lsph_error *e) {
   memset(t, 0, sizeof *t);
   size_t n;
   int st = lsph_file_require(f, "/materials", "a seeded file", e);
-  if (st || (st = count_rows(f, "/materials/density", &n, e))) return st;
+  const lsph_material_value *v = lsph_material_values();
+  char path[96]; /* the row count: the first value's column (density, REQUIRED) */
+  snprintf(path, sizeof path, "/materials/%s", v[0].key);
+  if (st || (st = count_rows(f, path, &n, e))) return st;
   t->m = calloc(n ? n : 1, sizeof *t->m);
   double *col = malloc((n ? n : 1) * sizeof *col);
   char *names = calloc(n ? n : 1, NAME_LEN);
@@ -1030,14 +1030,15 @@ int lsph_file_read_materials(lsph_file *f, lsph_materials *t, lsph_error *e) {
     for (size_t i = 0; !st && i < n; i++)
       snprintf(t->m[i].name, sizeof t->m[i].name, "%.63s", names + i * NAME_LEN);
   }
-#define COLUMN(field, path)                                            \
-  if (!st && !(st = read_column(f, path, LSPH_F64, n, col, e)))        \
-    for (size_t i = 0; i < n; i++) t->m[i].field = col[i];
-  COLUMN(density, "/materials/density");
-  COLUMN(viscosity, "/materials/viscosity");
-  COLUMN(cohesion, "/materials/cohesion");
-  COLUMN(friction_angle_deg, "/materials/friction_angle");
-#undef COLUMN
+  for (size_t k = 0; !st && k < LSPH_MATERIAL_NVALUES; k++) {
+    snprintf(path, sizeof path, "/materials/%s", v[k].key);
+    if (v[k].need == LSPH_MV_OPTIONAL && !lsph_file_has(f, path)) { /* an older file */
+      for (size_t i = 0; i < n; i++) *lsph_material_at(&t->m[i], k) = v[k].dflt;
+      continue;
+    }
+    if (!(st = read_column(f, path, LSPH_F64, n, col, e)))
+      for (size_t i = 0; i < n; i++) *lsph_material_at(&t->m[i], k) = col[i];
+  }
   for (size_t i = 0; !st && i < n; i++) {
     char what[300];
     snprintf(what, sizeof what, "%s: /materials row %zu", f->name, i);

@@ -1,11 +1,15 @@
-/* Material presets (key = value text) and their validation. */
+/* Material presets (key = value text), their validation and the table of
+ * the values (lsph/material_values.h). */
 #include "lsph/material.h"
 
 #include "lsph/keyvalue.h"
+#include "lsph/run_controls.h" /* the bounds CC, CO */
+#include "lsph/text.h"
 
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,14 +22,37 @@ static void default_name(const char *path, char *name, size_t len) {
   if (dot && dot != name) *dot = '\0';
 }
 
-int lsph_material_read(const char *path, lsph_material *m, lsph_error *e) {
+#define ROW(member, key, option, meta, dflt, lo, hi, bounds, units, need, file_units,    \
+            description, help)                                                         \
+  {#member, key, option, meta, dflt, lo, hi, LSPH_RC_##bounds, units, LSPH_MV_##need,  \
+   file_units, description, help, offsetof(lsph_material, member)},
+static const lsph_material_value rows[LSPH_MATERIAL_NVALUES] = {LSPH_MATERIAL_VALUES(ROW)};
+#undef ROW
+
+const lsph_material_value *lsph_material_values(void) { return rows; }
+
+double *lsph_material_at(lsph_material *m, size_t k) {
+  return (double *)((char *)m + rows[k].offset);
+}
+
+double lsph_material_get(const lsph_material *m, size_t k) {
+  return *(const double *)((const char *)m + rows[k].offset);
+}
+
+void lsph_material_range(size_t k, char *out, size_t size) {
+  lsph_text_range(rows[k].lo, rows[k].hi, 1, rows[k].bounds == LSPH_RC_CC, out, size);
+}
+
+void lsph_material_defaults(lsph_material *m) {
   memset(m, 0, sizeof *m);
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) *lsph_material_at(m, k) = rows[k].dflt;
+}
+
+int lsph_material_read(const char *path, lsph_material *m, lsph_error *e) {
+  lsph_material_defaults(m);
   FILE *fp = fopen(path, "r");
   if (!fp) return lsph_fail(e, LSPH_EIO, "%s: %s", path, strerror(errno));
-  enum { K_DENSITY, K_VISCOSITY, K_COHESION, K_FRICTION, NKEYS };
-  static const char *keys[NKEYS] = {"density", "viscosity", "cohesion", "friction_angle"};
-  double *dst[NKEYS] = {&m->density, &m->viscosity, &m->cohesion, &m->friction_angle_deg};
-  int seen[NKEYS] = {0}, named = 0;
+  int seen[LSPH_MATERIAL_NVALUES] = {0}, named = 0;
   lsph_kv_line ln = {0};
   int rc;
   while (!(rc = lsph_kv_next(fp, path, &ln, e)) && !ln.eof) {
@@ -43,47 +70,52 @@ int lsph_material_read(const char *path, lsph_material *m, lsph_error *e) {
       named = 1;
       continue;
     }
-    int k = 0;
-    while (k < NKEYS && strcmp(ln.key, keys[k])) k++;
-    if (k == NKEYS) {
-      rc = lsph_fail(e, LSPH_EDATA,
-                     "%s: line %ld: unknown key '%.40s' (known: name, density, viscosity, "
-                     "cohesion, friction_angle)", path, ln.line, ln.key);
+    size_t k = 0;
+    while (k < LSPH_MATERIAL_NVALUES && strcmp(ln.key, rows[k].key)) k++;
+    if (k == LSPH_MATERIAL_NVALUES) {
+      char known[256] = "name";
+      for (size_t j = 0; j < LSPH_MATERIAL_NVALUES; j++) {
+        size_t len = strlen(known);
+        snprintf(known + len, sizeof known - len, ", %s", rows[j].key);
+      }
+      rc = lsph_fail(e, LSPH_EDATA, "%s: line %ld: unknown key '%.40s' (known: %s)", path,
+                     ln.line, ln.key, known);
       break;
     }
-    if ((rc = lsph_kv_number(&ln, path, dst[k], e))) break;
+    if ((rc = lsph_kv_number(&ln, path, lsph_material_at(m, k), e))) break;
     seen[k] = 1;
   }
   fclose(fp);
   if (rc) return rc;
-  for (int k = 0; k < NKEYS; k++)
-    if (!seen[k]) return lsph_fail(e, LSPH_EDATA, "%s: no '%s' given", path, keys[k]);
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++)
+    if (!seen[k] && rows[k].need == LSPH_MV_REQUIRED)
+      return lsph_fail(e, LSPH_EDATA, "%s: no '%s' given", path, rows[k].key);
   if (!named) default_name(path, m->name, sizeof m->name);
   return lsph_material_validate(m, path, e);
 }
 
 int lsph_material_validate(const lsph_material *m, const char *what, lsph_error *e) {
   if (!m->name[0]) return lsph_fail(e, LSPH_EDATA, "%s: material has no name", what);
-  if (!(m->density >= LSPH_DENSITY_MIN && m->density <= LSPH_DENSITY_MAX))
-    return lsph_fail(e, LSPH_EDATA, "%s: density %g kg/m^3 is outside %g to %g", what,
-                     m->density, LSPH_DENSITY_MIN, LSPH_DENSITY_MAX);
-  if (!(m->viscosity >= 0 && m->viscosity <= LSPH_VISCOSITY_MAX))
-    return lsph_fail(e, LSPH_EDATA, "%s: viscosity %g Pa s is outside 0 to %g", what,
-                     m->viscosity, LSPH_VISCOSITY_MAX);
-  if (!(m->cohesion >= 0 && m->cohesion <= LSPH_COHESION_MAX))
-    return lsph_fail(e, LSPH_EDATA, "%s: cohesion %g Pa is outside 0 to %g", what,
-                     m->cohesion, LSPH_COHESION_MAX);
-  if (!(m->friction_angle_deg >= 0 && m->friction_angle_deg < 90))
-    return lsph_fail(e, LSPH_EDATA,
-                     "%s: friction angle %g degrees must be in [0, 90)", what,
-                     m->friction_angle_deg);
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) {
+    const lsph_material_value *r = &rows[k];
+    const double v = lsph_material_get(m, k);
+    if (v >= r->lo && (r->bounds == LSPH_RC_CC ? v <= r->hi : v < r->hi)) continue;
+    char label[64], range[80];
+    snprintf(label, sizeof label, "%s", r->key);
+    for (char *c = label; *c; c++)
+      if (*c == '_') *c = ' ';
+    lsph_material_range(k, range, sizeof range);
+    return lsph_fail(e, LSPH_EDATA, "%s: %s %g %s is not in %s", what, label, v, r->units,
+                     range);
+  }
   return LSPH_OK;
 }
 
 int lsph_material_equal(const lsph_material *a, const lsph_material *b) {
-  return !strcmp(a->name, b->name) && a->density == b->density &&
-         a->viscosity == b->viscosity && a->cohesion == b->cohesion &&
-         a->friction_angle_deg == b->friction_angle_deg;
+  if (strcmp(a->name, b->name)) return 0;
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++)
+    if (lsph_material_get(a, k) != lsph_material_get(b, k)) return 0;
+  return 1;
 }
 
 long lsph_materials_intern(lsph_materials *t, const lsph_material *m) {

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "lsph/hydrostatic.h" /* LSPH_GRAVITY, a default */
+#include "lsph/text.h"
 
 #define AT_C(member) (offsetof(lsph_run_options, c) + offsetof(lsph_solver_controls, member))
 #define AT_O(member) offsetof(lsph_run_options, member)
@@ -71,25 +72,6 @@ int lsph_run_control_enum_name(const char *names, int v, char *out, size_t size)
   return -1;
 }
 
-/* %g without the exponent's '+' and leading zeros: 1e-9, 1e12 */
-static void short_g(double v, char *out, size_t size) {
-  if (isinf(v)) {
-    snprintf(out, size, "%s", v > 0 ? "inf" : "-inf");
-    return;
-  }
-  char t[64];
-  snprintf(t, sizeof t, "%g", v);
-  char *x = strchr(t, 'e');
-  if (x) {
-    char *d = x + 1, *s = x + 1;
-    if (*s == '+') s++;
-    else if (*s == '-') *d++ = *s++;
-    while (*s == '0' && s[1]) s++;
-    memmove(d, s, strlen(s) + 1);
-  }
-  snprintf(out, size, "%s", t);
-}
-
 static int takes_argument(int kind) {
   return kind == LSPH_RC_F64 || kind == LSPH_RC_INT || kind == LSPH_RC_LONG ||
          kind == LSPH_RC_ENUM || kind == LSPH_RC_STR;
@@ -107,9 +89,8 @@ static int check_range(const lsph_run_control *r, double v, const char *text, ls
   if (r->bounds == LSPH_RC_ANY) return LSPH_OK;
   if ((lo_closed ? v >= r->lo : v > r->lo) && (hi_closed ? v <= r->hi : v < r->hi))
     return LSPH_OK;
-  char lo[32], hi[32];
-  short_g(r->lo, lo, sizeof lo);
-  short_g(r->hi, hi, sizeof hi);
+  char lo[32], range[80];
+  lsph_text_g(r->lo, lo, sizeof lo);
   if (isinf(r->hi)) {
     if (!lo_closed && r->lo == 0) return lsph_fail(e, LSPH_EUSAGE, "--%s: must be positive", r->option);
     if (lo_closed && r->lo == 0)
@@ -117,10 +98,10 @@ static int check_range(const lsph_run_control *r, double v, const char *text, ls
     return lsph_fail(e, LSPH_EUSAGE, "--%s: must be %s %s", r->option,
                      lo_closed ? "at least" : "above", lo);
   }
+  lsph_text_range(r->lo, r->hi, lo_closed, hi_closed, range, sizeof range);
   const int units = r->units[0] && strcmp(r->units, "1");
-  return lsph_fail(e, LSPH_EUSAGE, "--%s: %s%s%s is not in %c%s, %s%c", r->option, text,
-                   units ? " " : "", units ? r->units : "", lo_closed ? '[' : '(', lo, hi,
-                   hi_closed ? ']' : ')');
+  return lsph_fail(e, LSPH_EUSAGE, "--%s: %s%s%s is not in %s", r->option, text,
+                   units ? " " : "", units ? r->units : "", range);
 }
 
 /* "'x' is not a, b or c" of an ENUM row */
@@ -283,16 +264,15 @@ static void put_text(FILE *f, const lsph_run_control *r) {
     } else if (*s == '%' && s[1] == 'D') {
       char t[64];
       if (r->kind == LSPH_RC_ENUM) lsph_run_control_enum_name(r->meta, (int)r->dflt, t, sizeof t);
-      else short_g(r->dflt, t, sizeof t);
+      else lsph_text_g(r->dflt, t, sizeof t);
       fputs(t, f);
       s++;
     } else if (*s == '%' && s[1] == 'R') {
-      char lo[32], hi[32];
-      short_g(r->lo, lo, sizeof lo);
-      short_g(r->hi, hi, sizeof hi);
+      char range[80];
       const int lc = r->bounds == LSPH_RC_CC || r->bounds == LSPH_RC_CO;
       const int hc = r->bounds == LSPH_RC_CC || r->bounds == LSPH_RC_OC;
-      fprintf(f, "%c%s, %s%c", lc ? '[' : '(', lo, hi, hc ? ']' : ')');
+      lsph_text_range(r->lo, r->hi, lc, hc, range, sizeof range);
+      fputs(range, f);
       s++;
     } else if (*s == '%' && s[1] == '%') {
       fputc('%', f);

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "lsph/material.h"
+#include "lsph/run_controls.h" /* the bounds */
 #include "test_util.h"
 
 static const char *preset(const char *name) {
@@ -82,6 +83,54 @@ int main(void) {
   CHECK(lsph_material_validate(&d, "options", &e) == 0, "89.9 degrees is valid");
   d.friction_angle_deg = 90;
   CHECK(lsph_material_validate(&d, "options", &e) != 0, "90 degrees is refused");
+
+  /* every row of the table (lsph/material_values.h): a preset key read
+   * into its member, refused without it when REQUIRED, and its range's
+   * bounds (lo given, hi given: refused, or accepted when closed) */
+  const lsph_material_value *v = lsph_material_values();
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) {
+    for (int which = 0; which < 3; which++) { /* 0: lo, 1: hi, 2: without key k */
+      char text[1024] = "name = rows\n", label[64];
+      for (size_t j = 0; j < LSPH_MATERIAL_NVALUES; j++) {
+        if (j == k && which == 2) continue;
+        size_t len = strlen(text);
+        snprintf(text + len, sizeof text - len, "%s = %.17g\n", v[j].key,
+                 j == k && which == 1 ? v[j].hi : v[j].lo);
+      }
+      snprintf(label, sizeof label, "%s", v[k].key);
+      for (char *c = label; *c; c++) *c = *c == '_' ? ' ' : *c;
+      lsph_error_clear(&e);
+      st = lsph_material_read(write_tmp("rows.toml", text), &m, &e);
+      if (which == 0)
+        CHECK(st == 0 && *lsph_material_at(&m, k) == v[k].lo, "%s = %g read: %s", v[k].key,
+              v[k].lo, e.msg);
+      else if (which == 1 && v[k].bounds == LSPH_RC_CC)
+        CHECK(st == 0 && *lsph_material_at(&m, k) == v[k].hi, "%s = %g (closed) read: %s",
+              v[k].key, v[k].hi, e.msg);
+      else if (which == 1)
+        CHECK(st == LSPH_EDATA && strstr(e.msg, label) && strstr(e.msg, "is not in ["),
+              "%s = %g (open) refused: %s", v[k].key, v[k].hi, e.msg);
+      else if (v[k].need == LSPH_MV_REQUIRED)
+        CHECK(st == LSPH_EDATA && strstr(e.msg, v[k].key) && strstr(e.msg, "given"),
+              "without %s: %s", v[k].key, e.msg);
+      else
+        CHECK(st == 0 && *lsph_material_at(&m, k) == v[k].dflt, "without %s: %s", v[k].key,
+              e.msg);
+    }
+  }
+  /* below lo: refused with the range, as the table writes it */
+  d = (lsph_material){"direct", 0.5, 10, 0, 30};
+  CHECK(lsph_material_validate(&d, "options", &e) == LSPH_EDATA &&
+            !strcmp(e.msg, "options: density 0.5 kg/m^3 is not in [1, 100000]"),
+        "density 0.5: '%s'", e.msg);
+  d = (lsph_material){"direct", 2000, 10, 0, 30};
+  lsph_material same = d;
+  CHECK(lsph_material_equal(&d, &same), "equal");
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) {
+    same = d;
+    *lsph_material_at(&same, k) += 1;
+    CHECK(!lsph_material_equal(&d, &same), "%s differs: not equal", v[k].key);
+  }
 
   /* interning: equal materials share a row */
   lsph_materials t = {0, NULL};

@@ -9,6 +9,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "lsph/material_values.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -39,13 +41,15 @@ typedef struct lsph_fluid {
   int32_t *material;    /* row of the material table */
 } lsph_fluid;
 
+/* A material: its name and one double per row of lsph/material_values.h
+ * (density rho kg/m^3, Bingham viscosity mu_B Pa s, cohesion c Pa,
+ * friction_angle_deg phi degrees), in the table's order. */
+#define LSPH_MV_MEMBER(member, ...) double member;
 typedef struct lsph_material {
   char name[64];
-  double density;            /* rho, kg/m^3 */
-  double viscosity;          /* Bingham viscosity mu_B, Pa s */
-  double cohesion;           /* c, Pa */
-  double friction_angle_deg; /* phi, degrees */
+  LSPH_MATERIAL_VALUES(LSPH_MV_MEMBER)
 } lsph_material;
+#undef LSPH_MV_MEMBER
 
 typedef struct lsph_materials {
   size_t n;

@@ -1,6 +1,8 @@
 /* A growing text buffer and printf into it: the report's JSON and TSV
  * (report_format.c), the pictures' gnuplot variables (plots.c), a study's
- * samples, Makefile and Slurm script (ensemble/sample.c). */
+ * samples, Makefile and Slurm script (ensemble/sample.c), lsph-seed's
+ * --help (source/seed_cli.c); and the short form of numbers and ranges of
+ * options' messages and help (sph/run_options.c, source/material.c). */
 #ifndef LSPH_TEXT_H
 #define LSPH_TEXT_H
 
@@ -23,6 +25,14 @@ void lsph_text_printf(lsph_text *t, const char *fmt, ...) __attribute__((format(
 
 /* Free t's buffer and empty it. */
 void lsph_text_free(lsph_text *t);
+
+/* v as %g without the exponent's '+' and leading zeros (1e-9, 1e12; inf,
+ * -inf), into out: how option ranges and defaults are written. */
+void lsph_text_g(double v, char *out, size_t size);
+/* The interval "[lo, hi]", "[lo, hi)", "(lo, hi]" or "(lo, hi)", its
+ * bounds as lsph_text_g writes them, into out. */
+void lsph_text_range(double lo, double hi, int lo_closed, int hi_closed, char *out,
+                     size_t size);
 
 #ifdef __cplusplus
 }
