@@ -160,8 +160,8 @@ static double evaluate(unsigned k, const double *x, calib *c) {
   evaluation *v = &c->ev[c->n];
   memset(v, 0, sizeof *v);
   snprintf(v->id, sizeof v->id, "%0*ld", c->width, c->n);
-  double val[LSPH_NPARAMS] = {s->friction_angle, s->cohesion, s->viscosity, s->density,
-                              s->thickness, 0};
+  double val[LSPH_NPARAMS];
+  lsph_study_values(s, val);
   for (unsigned i = 0; i < k; i++) {
     double u = fmin(1, fmax(0, x[i]));
     v->x[i] = cal->lo[i] + u * (cal->hi[i] - cal->lo[i]);
@@ -170,7 +170,7 @@ static double evaluate(unsigned k, const double *x, calib *c) {
   /* members/NNN/values.mk: a member run before with other values is removed */
   char p[LSPH_PATH_LEN + 64];
   size_t len;
-  char *mk = lsph_member_values_text(v->id, val, c->release, &len);
+  char *mk = lsph_member_values_text(v->id, val, &s->base_material, c->release, &len);
   if (!mk) {
     c->st = lsph_fail(c->e, LSPH_ENOMEM, "%s: out of memory", s->path);
     return NAN;

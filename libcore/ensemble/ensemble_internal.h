@@ -30,8 +30,15 @@ int lsph_claim_study_dir(const char *arg, const char *study, const char *study_t
  * members/NNN/values.mk), malloc'd; post_options NULL for none. */
 char *lsph_calibration_makefile(const lsph_study *s, const char *programs, const char *dir,
                                 const char *post_options, size_t *len);
-/* A member's values.mk (v indexed by enum lsph_param), malloc'd. */
-char *lsph_member_values_text(const char *id, const double *v, const char *release,
-                              size_t *len);
+/* A member's values.mk (v indexed by enum lsph_param; the material values
+ * that are no input: base's), malloc'd. */
+char *lsph_member_values_text(const char *id, const double *v, const lsph_material *base,
+                              const char *release, size_t *len);
+/* The inputs' values of the study's scene (v indexed by enum lsph_param):
+ * the base material's values and the thickness; release 0. */
+void lsph_study_values(const lsph_study *s, double *v);
+/* The input (enum lsph_param) that is row k of the material table
+ * (lsph/material_values.h), by its key; -1 when none. */
+int lsph_study_material_param(size_t k);
 
 #endif

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "ensemble_internal.h"
+#include "lsph/material.h"
 #include "lsph/text.h"
 
 int lsph_member_width(long n) {
@@ -129,13 +130,18 @@ static void make_text(text *t, const char *s) {
   for (; *s; s++) lsph_text_printf(t, *s == '$' ? "$$" : "%c", *s);
 }
 
-/* A member's values as make variables: REL_id, TH_id, MAT_id. */
-static void member_values(text *mk, const char *id, const double *v, const char *release) {
+/* A member's values as make variables: REL_id, TH_id, MAT_id (lsph-seed's
+ * option of every material value: the input's, else the base's). */
+static void member_values(text *mk, const char *id, const double *v, const lsph_material *base,
+                          const char *release) {
   lsph_text_printf(mk, "REL_%s := %s\nTH_%s := %.17g\n", id, release, id, v[LSPH_PARAM_THICKNESS]);
-  lsph_text_printf(mk, "MAT_%s := --material-name member%s --density %.17g --viscosity %.17g "
-               "--cohesion %.17g --friction-angle %.17g\n", id, id,
-          v[LSPH_PARAM_DENSITY], v[LSPH_PARAM_VISCOSITY], v[LSPH_PARAM_COHESION],
-          v[LSPH_PARAM_FRICTION_ANGLE]);
+  lsph_text_printf(mk, "MAT_%s := --material-name member%s", id, id);
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) {
+    int p = lsph_study_material_param(k);
+    lsph_text_printf(mk, " --%s %.17g", lsph_material_values()[k].option,
+                     p >= 0 ? v[p] : lsph_material_get(base, k));
+  }
+  lsph_text_printf(mk, "\n");
 }
 
 /* The Makefile's settings: the programs, the scene, the options. */
@@ -213,8 +219,8 @@ static void makefile(text *mk, const lsph_study *s, const lsph_sample_options *o
   for (size_t i = 0; i < n; i++) lsph_text_printf(mk, " %0*zu", w, i);
   lsph_text_printf(mk, "\n\n# each member's values: samples.csv's row (release, thickness, material)\n");
   for (size_t i = 0; i < n; i++) {
-    double v[LSPH_NPARAMS] = {s->friction_angle, s->cohesion, s->viscosity, s->density,
-                              s->thickness, 0};
+    double v[LSPH_NPARAMS];
+    lsph_study_values(s, v);
     const char *release = s->release;
     for (int j = 0; j < k; j++) {
       const lsph_ensemble_input *in = &s->input[j];
@@ -224,7 +230,7 @@ static void makefile(text *mk, const lsph_study *s, const lsph_sample_options *o
     }
     char id[32];
     snprintf(id, sizeof id, "%0*zu", w, i);
-    member_values(mk, id, v, release);
+    member_values(mk, id, v, &s->base_material, release);
   }
   makefile_rules(mk, s, 0);
 }
@@ -247,10 +253,10 @@ char *lsph_calibration_makefile(const lsph_study *s, const char *programs, const
   return mk.s;
 }
 
-char *lsph_member_values_text(const char *id, const double *v, const char *release,
-                              size_t *len) {
+char *lsph_member_values_text(const char *id, const double *v, const lsph_material *base,
+                              const char *release, size_t *len) {
   text mk = {0};
-  member_values(&mk, id, v, release);
+  member_values(&mk, id, v, base, release);
   if (mk.failed) {
     lsph_text_free(&mk);
     return NULL;

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "lsph/ensemble.h"
+#include "ensemble_internal.h"
 #include "lsph/keyvalue.h"
 #include "lsph/material.h"
 
@@ -619,13 +619,29 @@ static int study_read(const char *path, lsph_study *s, int check, lsph_error *e)
     return lsph_fail(e, LSPH_EDATA,
                      "%s: [scene] thickness: not given (nor an [input.thickness])", path);
   if (!check) return LSPH_OK;
-  lsph_material m;
-  if ((st = lsph_material_read(s->material, &m, e))) return st;
-  s->density = m.density;
-  s->viscosity = m.viscosity;
-  s->cohesion = m.cohesion;
-  s->friction_angle = m.friction_angle_deg;
-  return LSPH_OK;
+  return lsph_material_read(s->material, &s->base_material, e);
+}
+
+/* the row of the material table an input names, or -1 (thickness, release) */
+static int material_row(int p) {
+  const lsph_material_value *v = lsph_material_values();
+  for (int k = 0; k < LSPH_MATERIAL_NVALUES; k++)
+    if (!strcmp(v[k].key, lsph_param_name(p))) return k;
+  return -1;
+}
+
+void lsph_study_values(const lsph_study *s, double *v) {
+  for (int p = 0; p < LSPH_NPARAMS; p++) {
+    int k = material_row(p);
+    v[p] = k >= 0 ? lsph_material_get(&s->base_material, (size_t)k) : 0;
+  }
+  v[LSPH_PARAM_THICKNESS] = s->thickness;
+}
+
+int lsph_study_material_param(size_t k) {
+  for (int p = 0; p < LSPH_NPARAMS; p++)
+    if (material_row(p) == (int)k) return p;
+  return -1;
 }
 
 int lsph_study_read(const char *path, lsph_study *s, lsph_error *e) {

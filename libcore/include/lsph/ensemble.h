@@ -12,6 +12,7 @@
 #include <stdint.h>
 
 #include "lsph/log.h"
+#include "lsph/particles.h"
 #include "lsph/status.h"
 
 #ifdef __cplusplus
@@ -89,8 +90,9 @@ typedef struct lsph_study {
   int reach; /* dem2bnd --reach RELEASE --reach-thickness THICKNESS */
   char dem2bnd_options[512], seed_options[512], run_options[512];
   int threads;
-  /* the base material's values (the inputs override theirs) */
-  double density, viscosity, cohesion, friction_angle;
+  /* the base material, [scene] material's preset (the inputs named as its
+   * values, friction_angle ... density, override them) */
+  lsph_material base_material;
   /* [products] */
   double reach_depth;
   int ndepth, nspeed, npressure;
