@@ -30,7 +30,7 @@ DIRS = ["libcore", "tools", "tests/unit", "tests/fuzz"]
 EXTS = (".c", ".h", ".cpp")
 WINGS = ["top", "io", "terrain", "source", "sph", "report", "ensemble"]
 # Inline-only public headers: who they belong to by what they hold.
-OWNER_HEADER_ONLY = {"hydrostatic.h": "source"}
+OWNER_HEADER_ONLY = {"hydrostatic.h": "source", "material_values.h": "top"}
 
 START = re.compile(r"^[A-Za-z_]")
 NOT_START = re.compile(r"^(typedef|struct\s+\w+\s*\{|enum|union|extern\s+\"C\"\s*\{|namespace|using|template)")

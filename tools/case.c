@@ -71,6 +71,34 @@ static void help(void) {
       "  lsph-case dam-break --column 0.5 --dp 0.02 | lsph-run --time 1 -o db.h5\n");
 }
 
+/* The material's options, a row each of lsph/material_values.h: ids
+ * O_VALUE + k, after the n options of fixed. */
+enum { O_VALUE = 512 };
+static void material_options(struct option *opts, const struct option *fixed, size_t n) {
+  memcpy(opts, fixed, n * sizeof *fixed);
+  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++)
+    opts[n + k] = (struct option){lsph_material_values()[k].option, required_argument, 0,
+                                  O_VALUE + (int)k};
+  opts[n + LSPH_MATERIAL_NVALUES] = (struct option){0, 0, 0, 0};
+}
+
+/* Option ch, when it is a material value's (--density ...), sets it in m. */
+static int material_value(int ch, const char *arg, lsph_material *m) {
+  if (ch < O_VALUE || ch >= O_VALUE + LSPH_MATERIAL_NVALUES) return 0;
+  char name[80];
+  snprintf(name, sizeof name, "--%s", lsph_material_values()[ch - O_VALUE].option);
+  *lsph_material_at(m, (size_t)(ch - O_VALUE)) = tool_parse_double(name, arg);
+  return 1;
+}
+
+/* water: the table's defaults */
+static lsph_material water(void) {
+  lsph_material m;
+  lsph_material_defaults(&m);
+  snprintf(m.name, sizeof m.name, "water");
+  return m;
+}
+
 /* Moves the boundary particles [from, b->n) by (dx, 0, dz): the box
  * builders put each piece at the origin. */
 static void shift(lsph_boundary *b, size_t from, double dx, double dz) {
@@ -85,12 +113,9 @@ int main(int argc, char **argv) {
   int dim = 2, no_fluid = 0, layers = 3;
   double dp = 0.05, width = -1, height = -1, length = -1, column = 0.5, angle = 30, aspect = 2;
   double wall_height = 0.15;
-  lsph_material m; /* water: the table's defaults */
-  lsph_material_defaults(&m);
-  snprintf(m.name, sizeof m.name, "water");
+  lsph_material m = water();
   const char *out = NULL;
-  enum { O_DIM = 256, O_DP, O_W, O_H, O_L, O_COL, O_ANG, O_ASP, O_WH, O_LAY, O_NOF, O_HELP, O_VER,
-         O_VALUE /* + k: row k of the material table */ };
+  enum { O_DIM = 256, O_DP, O_W, O_H, O_L, O_COL, O_ANG, O_ASP, O_WH, O_LAY, O_NOF, O_HELP, O_VER };
   static const struct option fixed[] = {
       {"output", required_argument, 0, 'o'}, {"dim", required_argument, 0, O_DIM},
       {"dp", required_argument, 0, O_DP}, {"width", required_argument, 0, O_W},
@@ -99,13 +124,8 @@ int main(int argc, char **argv) {
       {"aspect", required_argument, 0, O_ASP}, {"wall-height", required_argument, 0, O_WH},
       {"layers", required_argument, 0, O_LAY}, {"no-fluid", no_argument, 0, O_NOF}, {"help", no_argument, 0, O_HELP},
       {"version", no_argument, 0, O_VER}};
-  const size_t nfixed = sizeof fixed / sizeof *fixed;
   struct option opts[sizeof fixed / sizeof *fixed + LSPH_MATERIAL_NVALUES + 1];
-  memcpy(opts, fixed, sizeof fixed);
-  for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++)
-    opts[nfixed + k] = (struct option){lsph_material_values()[k].option, required_argument, 0,
-                                       O_VALUE + (int)k};
-  opts[nfixed + LSPH_MATERIAL_NVALUES] = (struct option){0, 0, 0, 0};
+  material_options(opts, fixed, sizeof fixed / sizeof *fixed);
   int ch;
   static const char shorts[] = "o:";
   tool_list_options(argc, argv, opts, shorts);
@@ -135,12 +155,7 @@ int main(int argc, char **argv) {
       case O_HELP: help(); return 0;
       case O_VER: tool_print_version(); return 0;
       default:
-        if (ch >= O_VALUE && ch < O_VALUE + LSPH_MATERIAL_NVALUES) { /* --density, ... */
-          char name[80];
-          snprintf(name, sizeof name, "--%s", opts[nfixed + (size_t)(ch - O_VALUE)].name);
-          *lsph_material_at(&m, (size_t)(ch - O_VALUE)) = tool_parse_double(name, optarg);
-          break;
-        }
+        if (material_value(ch, optarg, &m)) break;
         tool_usage_error("unknown or incomplete option '%s'", argv[optind - 1]);
     }
   }

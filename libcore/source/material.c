@@ -3,7 +3,6 @@
 #include "lsph/material.h"
 
 #include "lsph/keyvalue.h"
-#include "lsph/run_controls.h" /* the bounds CC, CO */
 #include "lsph/text.h"
 
 #include <ctype.h>
@@ -24,7 +23,7 @@ static void default_name(const char *path, char *name, size_t len) {
 
 #define ROW(member, key, option, meta, dflt, lo, hi, bounds, units, need, file_units,    \
             description, help)                                                         \
-  {#member, key, option, meta, dflt, lo, hi, LSPH_RC_##bounds, units, LSPH_MV_##need,  \
+  {#member, key, option, meta, dflt, lo, hi, LSPH_MV_##bounds, units, LSPH_MV_##need,  \
    file_units, description, help, offsetof(lsph_material, member)},
 static const lsph_material_value rows[LSPH_MATERIAL_NVALUES] = {LSPH_MATERIAL_VALUES(ROW)};
 #undef ROW
@@ -40,7 +39,7 @@ double lsph_material_get(const lsph_material *m, size_t k) {
 }
 
 void lsph_material_range(size_t k, char *out, size_t size) {
-  lsph_text_range(rows[k].lo, rows[k].hi, 1, rows[k].bounds == LSPH_RC_CC, out, size);
+  lsph_text_range(rows[k].lo, rows[k].hi, 1, rows[k].bounds == LSPH_MV_CC, out, size);
 }
 
 void lsph_material_defaults(lsph_material *m) {
@@ -99,7 +98,7 @@ int lsph_material_validate(const lsph_material *m, const char *what, lsph_error 
   for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) {
     const lsph_material_value *r = &rows[k];
     const double v = lsph_material_get(m, k);
-    if (v >= r->lo && (r->bounds == LSPH_RC_CC ? v <= r->hi : v < r->hi)) continue;
+    if (v >= r->lo && (r->bounds == LSPH_MV_CC ? v <= r->hi : v < r->hi)) continue;
     char label[64], range[80];
     snprintf(label, sizeof label, "%s", r->key);
     for (char *c = label; *c; c++)

@@ -4,7 +4,6 @@
 #include <string.h>
 
 #include "lsph/material.h"
-#include "lsph/run_controls.h" /* the bounds */
 #include "test_util.h"
 
 static const char *preset(const char *name) {
@@ -104,7 +103,7 @@ int main(void) {
       if (which == 0)
         CHECK(st == 0 && *lsph_material_at(&m, k) == v[k].lo, "%s = %g read: %s", v[k].key,
               v[k].lo, e.msg);
-      else if (which == 1 && v[k].bounds == LSPH_RC_CC)
+      else if (which == 1 && v[k].bounds == LSPH_MV_CC)
         CHECK(st == 0 && *lsph_material_at(&m, k) == v[k].hi, "%s = %g (closed) read: %s",
               v[k].key, v[k].hi, e.msg);
       else if (which == 1)

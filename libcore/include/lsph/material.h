@@ -46,7 +46,7 @@ typedef struct lsph_material_value {
   const char *option;      /* long option without "--" ("friction-angle") */
   const char *meta;        /* its argument in --help ("DEG") */
   double dflt, lo, hi;
-  int bounds;              /* enum lsph_rc_bounds: LSPH_RC_CC or LSPH_RC_CO */
+  int bounds;              /* enum lsph_mv_bounds: LSPH_MV_CC or LSPH_MV_CO */
   const char *units;       /* of messages ("degrees") */
   int need;                /* enum lsph_mv_need */
   const char *file_units;  /* the column's units attribute ("degree") */

@@ -1,14 +1,15 @@
 /* Every value of a landslide material (a row of /materials), declared once.
  *
  * Generated from this table, or walked through it: the members of
- * lsph_material (lsph/particles.h) and their order, the keys of a preset
- * file and the list of them in the unknown-key message, the required-key
- * check and the range checks of lsph_material_read and
- * lsph_material_validate, lsph_material_equal (source/material.c), the
- * columns of /materials and their units (io/pipefile.c), lsph-seed's
- * material options, their --help lines and which a material given by
- * options lacks (source/seed_cli.c), and lsph-case's material options and
- * default material (tools/case.c). A row is
+ * lsph_material (lsph/particles.h) and their order; in source/material.c
+ * the keys of a preset file and the list of them in the unknown-key
+ * message, the required-key check, the range checks of reading and
+ * validation, and equality; the columns of /materials and their units
+ * (io/pipefile.c); lsph-seed's material options, their --help lines and
+ * which a material given by options lacks (source/seed_cli.c); lsph-case's
+ * material options and default material (tools/case.c); the options of an
+ * ensemble member's material (ensemble/sample.c: an input named as a key
+ * sets that value). A row is
  *
  *   X(member, key, option, meta, dflt, lo, hi, bounds, units, need,
  *     file_units, description, help)
@@ -21,8 +22,8 @@
  *   dflt        lsph-case's material (water), and the value an OPTIONAL
  *               row takes where a preset or a file does not give it
  *   lo, hi      the physical range, with bounds CC [lo, hi] or CO [lo, hi)
- *               (the bounds of lsph/run_controls.h); outside it a value
- *               is a typing or unit error
+ *               (as in lsph/run_controls.h); outside it a value is a
+ *               typing or unit error
  *   units       SI units of the value, named in the range message
  *               ("density -5 kg/m^3 is not in [1, 100000]")
  *   need        REQUIRED: every preset gives the key, every /materials has
@@ -55,6 +56,7 @@
     REQUIRED, "degree", "internal friction angle phi", "friction angle phi, in %R")
 /* clang-format on */
 
+enum lsph_mv_bounds { LSPH_MV_CC, LSPH_MV_CO };
 enum lsph_mv_need { LSPH_MV_REQUIRED, LSPH_MV_OPTIONAL };
 
 /* The number of rows. */
