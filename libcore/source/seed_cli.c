@@ -114,6 +114,8 @@ static void getopt_tables(const seed_opt *o, struct option *lopts, char *shorts)
 
 /* ---- parsing ---- */
 
+_Static_assert(LSPH_MATERIAL_NVALUES <= 32, "a scope's set holds a bit per material value");
+
 /* The material options given in one scope (before any source, or after one). */
 typedef struct material_scope {
   int has_preset;

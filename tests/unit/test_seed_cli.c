@@ -34,9 +34,7 @@ static int parse(lsph_seed_cli *c, lsph_error *e, ...) {
     lsph_seed_cli_free(&c);                                                                  \
   } while (0)
 
-int main(void) {
-  const char *src = getenv("LSPH_SOURCE");
-  snprintf(shuicheng, sizeof shuicheng, "%s/data/materials/shuicheng.toml", src ? src : ".");
+static void parsed(void) {
   lsph_seed_cli c;
   lsph_error e;
 
@@ -101,7 +99,14 @@ int main(void) {
         "phi 90 refused: '%s'", e.msg);
   lsph_seed_cli_free(&c);
 
-  /* values out of range of the options themselves, and missing materials */
+}
+
+/* values out of range of the options themselves, missing materials, the
+ * actions */
+static void refusals(void) {
+  lsph_seed_cli c;
+  lsph_error e;
+  int rc;
   REFUSED(LSPH_EUSAGE, "--tolerance: -1 must be positive", "--release", "a.geojson", "--tolerance",
           "-1");
   REFUSED(LSPH_EUSAGE, "--thickness: 0 must be positive", "--release", "a.geojson", "--thickness",
@@ -136,8 +141,11 @@ int main(void) {
   CHECK(rc == LSPH_OK && c.list_options, "--list-options alone");
   lsph_seed_cli_free(&c);
 
-  /* every row of the table: an option of the list, a line of --help with
-   * its range, a key of the preset reader's list */
+}
+
+/* every row of the table: an option of the list, a line of --help with
+ * its range, a key of the preset reader's list */
+static void table_rows(void) {
   char *help = lsph_seed_cli_help(), *list = lsph_seed_cli_list();
   CHECK(help && list, "help and list");
   char flat[8192] = ""; /* --help with its line breaks and indents as one space */
@@ -163,5 +171,13 @@ int main(void) {
         "the density line");
   free(help);
   free(list);
+}
+
+int main(void) {
+  const char *src = getenv("LSPH_SOURCE");
+  snprintf(shuicheng, sizeof shuicheng, "%s/data/materials/shuicheng.toml", src ? src : ".");
+  parsed();
+  refusals();
+  table_rows();
   return test_summary("seed_cli");
 }
