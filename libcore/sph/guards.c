@@ -8,7 +8,8 @@
  * particle), or a particle leaves the domain (the boundary's box widened by
  * two kernel supports sideways and one below; no limit above). The message
  * names the step, the time, the particle (its row in /fluid) and the cause;
- * the lowest row is named when several fail.
+ * the lowest row is named when several fail. Every guard fails with
+ * LSPH_EBLOWUP (lsph/status.h), which the driver tells from other errors.
  *
  * A run is also stopped when its time step collapses: when the viscous or
  * the force limit of eq (28) gives a step below dt_floor (1e-6) of the
@@ -33,7 +34,7 @@
 
 static int blow_up(lsph_sim *s, size_t i, const char *cause, lsph_error *e) {
   const sph_fluid_state *f = &s->f;
-  return lsph_fail(e, LSPH_EDATA,
+  return lsph_fail(e, LSPH_EBLOWUP,
                    "blow-up at step %ld, t = %.6g s: fluid particle %lld %s "
                    "(at %.4g, %.4g, %.4g)",
                    s->steps, s->time, (long long)f->id[i], cause, f->x[i], f->y[i],

@@ -359,7 +359,7 @@ static int prepare(lsph_sim *s, lsph_error *e) {
   if (rc) return rc;
   s->dt = sph_time_step(s, &s->dt_limit);
   if (!(s->dt > 0) || !isfinite(s->dt))
-    return lsph_fail(e, LSPH_EDATA, "blow-up at step %ld, t = %.6g s: time step %g", s->steps,
+    return lsph_fail(e, LSPH_EBLOWUP, "blow-up at step %ld, t = %.6g s: time step %g", s->steps,
                      s->time, s->dt);
   rc = sph_guard_time_step(s, e);
   if (rc) return rc;

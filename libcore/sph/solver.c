@@ -35,6 +35,19 @@ typedef struct run_ctx {
   char **groups;
   double *times;
   size_t ngroups, capgroups;
+  /* the driver's: the request, the log, the summary, and what load found */
+  const lsph_run_request *rq;
+  const lsph_log *lg;
+  lsph_run_summary *sum;
+  const char *name; /* the input's name; belongs to f */
+  int dim;
+  double origin[3];
+  double end;        /* the time the run aims at (max_time with until_rest) */
+  lsph_sim_stats st; /* the current state's statistics */
+  /* the step loop's clocks (wall time) and warnings given */
+  double wall0, last_progress, last_ck, t_start;
+  long steps_start;
+  int pairing_told, held_told;
 } run_ctx;
 
 static int note_group(run_ctx *r, const char *g, double t) {
@@ -182,320 +195,388 @@ static int list_snapshots(run_ctx *r, lsph_error *e) {
   return LSPH_OK;
 }
 
+/* Open the file (the seeded input, or the run file to resume) and take the
+ * controls: a resumed run's physics from the file, its stopping and output
+ * controls from cin (sph_controls_resume). */
+static int open_input(run_ctx *r, const lsph_solver_controls *cin, lsph_error *e) {
+  const lsph_run_request *rq = r->rq;
+  int rc = lsph_file_load(rq->resume ? rq->resume : rq->input, &r->f, e);
+  if (rc) return rc;
+  r->name = lsph_file_name(r->f);
+  if ((rc = lsph_file_require(r->f, "/boundary", "seeded", e)) ||
+      (rc = lsph_file_require(r->f, "/fluid", "seeded", e)) ||
+      (rc = lsph_file_require(r->f, "/materials", "seeded", e)))
+    return rc;
+  r->c = *cin;
+  if (!rq->resume) return LSPH_OK;
+  if (!lsph_file_has(r->f, "/run/checkpoint"))
+    return lsph_fail(e, LSPH_EDATA, "%s: not a run file or checkpoint (no /run/checkpoint)",
+                     r->name);
+  if ((rc = sph_controls_read(r->f, &r->c, e))) return rc;
+  sph_controls_resume(&r->c, cin); /* the stopping and output controls are the caller's */
+  return LSPH_OK;
+}
+
+/* The sim of the scene read, and the summary's counts; a data error (or a
+ * guard at the first state) whose line does not name the file gets its name
+ * in front. */
+static int build_sim(run_ctx *r, const lsph_meta *meta, const lsph_boundary *b,
+                     const lsph_fluid *fl, const lsph_materials *mat, lsph_error *e) {
+  lsph_run_summary *sum = r->sum;
+  int rc = LSPH_OK;
+  if (!fl->n) rc = lsph_fail(e, LSPH_EDATA, "%s: /fluid has no particles", r->name);
+  if (!rc) rc = lsph_sim_create(meta->dim, meta->spacing, b, fl, mat, &r->c, &r->s, e);
+  r->dp = meta->spacing;
+  r->dim = meta->dim;
+  for (int a = 0; a < 3; a++) r->origin[a] = meta->origin[a];
+  sum->fluid = fl->n;
+  sum->boundary = b->n;
+  sum->dim = r->dim;
+  sum->dp = r->dp;
+  if (!rc && r->rq->dry_run)
+    sum->release_particles =
+        lsph_release_particles_across(fl, b, r->dim, r->dp, sum->release_normal);
+  if ((rc == LSPH_EDATA || rc == LSPH_EBLOWUP) && strncmp(e->msg, r->name, strlen(r->name))) {
+    char msg[sizeof e->msg];
+    snprintf(msg, sizeof msg, "%s", e->msg); /* lsph_fail writes into e->msg */
+    lsph_fail(e, rc, "%s: %s", r->name, msg);
+  }
+  return rc;
+}
+
+/* Load: the file, the controls and the scene into a sim. */
+static int load(run_ctx *r, const lsph_solver_controls *cin, lsph_error *e) {
+  int rc = open_input(r, cin, e);
+  if (rc) return rc;
+  lsph_meta meta = {0};
+  lsph_boundary b = {0};
+  lsph_fluid fl = {0};
+  lsph_materials mat = {0};
+  if (!(rc = lsph_file_get_meta(r->f, &meta, e)) && !(rc = lsph_file_read_boundary(r->f, &b, e)) &&
+      !(rc = lsph_file_read_fluid(r->f, "/fluid", &fl, e)) &&
+      !(rc = lsph_file_read_materials(r->f, &mat, e)))
+    rc = build_sim(r, &meta, &b, &fl, &mat, e);
+  lsph_meta_free(&meta);
+  lsph_boundary_free(&b);
+  lsph_fluid_free(&fl);
+  lsph_materials_free(&mat);
+  return rc;
+}
+
+/* What follows the sim's set-up: the warning of a c0 other than the seed's,
+ * the terrain as a height function, the maxima's grids, the first state's
+ * statistics and the end the run aims at. */
+static int setup(run_ctx *r, lsph_error *e) {
+  lsph_sim *s = r->s;
+  lsph_run_summary *sum = r->sum;
+  r->c = s->c; /* with the derived h_factor */
+  /* the seeded density is the hydrostatic state in the EOS of lsph-seed's
+   * c0: with another c0 the run's pressure is (c0 / c0_seed)^2 of it */
+  double c0_seed = 0;
+  if (!r->rq->resume && lsph_file_has_attr(r->f, "/source", "c0") &&
+      lsph_file_get_attr_f64(r->f, "/source", "c0", 1, &c0_seed, &(lsph_error){0}) == LSPH_OK &&
+      c0_seed > 0 && fabs(s->c0 / c0_seed - 1) > 1e-9)
+    lsph_logf(r->lg, LSPH_LOG_WARN,
+              "the mass was seeded at rest for c0 = %.6g m/s (/source), this run takes "
+              "%.6g m/s: it starts with %.3g times the hydrostatic pressure (give lsph-seed "
+              "the run's --gravity and --c0-beta, or lsph-run --c0 %.6g)",
+              c0_seed, s->c0, (s->c0 / c0_seed) * (s->c0 / c0_seed), c0_seed);
+  if (r->c.terrain_hold &&
+      lsph_file_has(r->f, r->dim == 3 ? "/terrain/elevation" : "/terrain/profile")) {
+    lsph_heightfield hf;
+    lsph_error he = {0};
+    if (lsph_heightfield_load(r->f, &hf, &he) == LSPH_OK) {
+      if (lsph_sim_set_terrain(s, &hf)) {
+        lsph_heightfield_free(&hf);
+        return lsph_fail(e, LSPH_ENOMEM, "run: out of memory for the terrain");
+      }
+    } else
+      lsph_logf(r->lg, LSPH_LOG_WARN, "the terrain is not held as a height function: %s", he.msg);
+  }
+  sum->h = s->k.h;
+  sum->c0 = s->c0;
+  sum->h_max = s->h_max;
+  int rc;
+  if (r->dim == 3 && (rc = sph_maxima_init(&r->max, r->f, r->origin, e))) return rc;
+  if ((rc = lsph_sim_stats_get(s, &r->st, e))) return rc;
+  sum->dt0 = r->st.dt;
+  sum->dt0_limit = r->st.dt_limit;
+  sum->active_boundary = r->st.active_boundary;
+  r->end = r->c.until_rest ? r->c.max_time : r->c.end_time;
+  return LSPH_OK;
+}
+
+/* The dry run: the memory the run takes, and its steps and wall time from
+ * the first time step and the time of an evaluation. */
+static void dry_run(run_ctx *r, lsph_error *e) {
+  lsph_sim *s = r->s;
+  lsph_run_summary *sum = r->sum;
+  /* memory: the solver's arrays (about 40 doubles a fluid particle, and
+   * the 32 packed for the pair loops; 27 and a friction flag a boundary
+   * particle), the neighbour grid, the neighbour lists (slots of 12 bytes
+   * for fluid pairs, 20 for boundary-fluid pairs) and the file image */
+  const sph_pairs *pl = &s->pairs;
+  sum->memory_bytes = (double)sum->fluid * (72 * 8 + 24) + (double)sum->boundary * (28 * 8 + 12) +
+                      (double)s->cells.ncell * 33 +
+                      (double)sum->fluid * 12.0 * (pl->slots_ff + pl->slots_fb) +
+                      (double)s->cells.nbactive * 20.0 * pl->slots_bf +
+                      (double)(sum->fluid * lsph_fluid_bytes_per_particle() +
+                               sum->boundary * lsph_boundary_bytes_per_particle());
+  double t0 = wall_now();
+  int reps = 0;
+  do {
+    sph_evaluate(s, 0, e);
+    reps++;
+  } while (wall_now() - t0 < 0.2 && reps < 50);
+  double per_eval = (wall_now() - t0) / reps;
+  double end = r->end;
+  sum->est_steps = end / r->st.dt;
+  if (r->c.max_steps > 0 && (end <= 0 || sum->est_steps > (double)r->c.max_steps)) {
+    sum->est_steps = (double)r->c.max_steps;
+    end = sum->est_steps * r->st.dt;
+  }
+  sum->est_seconds = sum->est_steps * (r->c.integrator == LSPH_INTEGRATOR_PEC ? 1 : 2) * per_eval;
+  sum->end_time = end;
+}
+
+/* The run's start: a resumed run's counters, snapshots, series and maxima
+ * from the file, a new run's empty /run; then the controls, the history and
+ * the loop's clocks. */
+static int start(run_ctx *r, lsph_error *e) {
+  const lsph_run_request *rq = r->rq;
+  int rc;
+  if (rq->resume) {
+    if ((rc = sph_checkpoint_read(r->s, &r->k, r->f, e)) || (rc = list_snapshots(r, e)))
+      return rc;
+    if (lsph_file_has(r->f, "/run/series/time") && (rc = sph_series_read(&r->ser, r->f, e)))
+      return rc;
+    if ((rc = sph_maxima_read(&r->max, r->f, e))) return rc;
+    lsph_file_remove(r->f, "/run/final", e);
+  } else {
+    lsph_file_remove(r->f, "/run", e);
+    if ((rc = lsph_file_make_group(r->f, "/run/snapshots", e))) return rc;
+    r->k.next_snapshot = 0.0;
+    r->k.next_series = 0.0;
+    r->k.below_since = -1.0;
+    r->k.last_series_step = -1;
+  }
+  if ((rc = sph_controls_write(r->f, &r->c, e)) ||
+      (rc = lsph_file_append_history(r->f, rq->program ? rq->program : "run", rq->argc,
+                                     rq->argv, e)))
+    return rc;
+  r->wall0 = r->last_progress = r->last_ck = wall_now();
+  r->t_start = r->s->time;
+  r->steps_start = r->s->steps;
+  return LSPH_OK;
+}
+
+/* The run's warnings, each once: pairing, and the terrain holding many. */
+static void warn_once(run_ctx *r) {
+  const lsph_sim *s = r->s;
+  const lsph_sim_stats *st = &r->st;
+  if (!r->pairing_told && st->paired_share > 0.1) {
+    r->pairing_told = 1;
+    lsph_logf(r->lg, LSPH_LOG_WARN,
+              "pairing at step %ld, t = %.6g s: %.3g%% of the fluid sit closer than dp/4 to "
+              "a neighbour (particle %ld is %.3g dp from its nearest); the resolution is "
+              "halved there (--kernel wendland does not pair; --pairing-limit F stops the "
+              "run)",
+              s->steps, s->time, 100.0 * st->paired_share, st->closest_particle,
+              st->closest_pair_m / r->dp);
+  }
+  if (!r->held_told && st->terrain_held > LSPH_TERRAIN_HELD_WARN * (double)s->f.n) {
+    r->held_told = 1;
+    lsph_logf(r->lg, LSPH_LOG_WARN,
+              "the terrain held %.0f particles (%.2g%% of the fluid) in the step to t = %.6g s: "
+              "they had gone below the DEM's surface (terrain rougher than dp = %g m "
+              "resolves, or a heavy mass pressing its first row into the ground; a finer "
+              "spacing says whether it matters: docs/solver.md \"Terrain that holds\")",
+              st->terrain_held, 100.0 * st->terrain_held / (double)s->f.n, s->time, r->dp);
+  }
+}
+
+/* The state into the series, the maxima and a snapshot, when due. */
+static int record(run_ctx *r, lsph_error *e) {
+  lsph_sim *s = r->s;
+  int due = r->c.series_every > 0 ? s->time >= r->k.next_series : 1;
+  if (!(s->steps > r->k.last_series_step && due)) return LSPH_OK;
+  if (sph_series_add(&r->ser, &r->st))
+    return lsph_fail(e, LSPH_ENOMEM, "run: out of memory for the series");
+  r->k.last_series_step = s->steps;
+  if (r->c.series_every > 0)
+    while (r->k.next_series <= s->time) r->k.next_series += r->c.series_every;
+  if (r->max.on) {
+    lsph_fluid cur = {0};
+    if (lsph_sim_fluid(s, 0, &cur) == 0) sph_maxima_update(&r->max, &cur, r->dp, s->time);
+    lsph_fluid_free(&cur);
+  }
+  if (r->c.snapshot_every > 0 && s->time >= r->k.next_snapshot) {
+    int rc = write_snapshot(r, 0, s->time, 0, e);
+    if (rc) return rc;
+    while (r->k.next_snapshot <= s->time) r->k.next_snapshot += r->c.snapshot_every;
+  }
+  return LSPH_OK;
+}
+
+/* Whether the run has reached its end: the time, rest, max-time or
+ * max-steps (*status, left as it is for the time). */
+static int at_end(run_ctx *r, const char **status) {
+  const lsph_sim *s = r->s;
+  if (r->c.until_rest) {
+    if (r->st.kinetic_energy <= r->c.rest_fraction * r->k.peak_ke) {
+      if (r->k.below_since < 0) r->k.below_since = s->time;
+      if (s->time - r->k.below_since >= r->c.rest_time) {
+        *status = "rest";
+        return 1;
+      }
+    } else
+      r->k.below_since = -1.0;
+    if (s->time >= r->c.max_time) {
+      *status = "max-time";
+      return 1;
+    }
+  } else if ((r->c.end_time > 0 || !r->c.max_steps) && s->time >= r->c.end_time)
+    return 1;
+  if (r->c.max_steps > 0 && s->steps >= r->c.max_steps) {
+    *status = "max-steps";
+    return 1;
+  }
+  return 0;
+}
+
+/* A checkpoint every checkpoint_every s of wall time, and one when a stop
+ * is asked for (a signal), which then ends the run with LSPH_EINTR
+ * (*stopped set). */
+static int checkpoint(run_ctx *r, double now, int *stopped, lsph_error *e) {
+  const lsph_run_request *rq = r->rq;
+  int stop = rq->stop && *rq->stop;
+  if (!stop &&
+      !(rq->checkpoint && rq->checkpoint_every > 0 && now - r->last_ck >= rq->checkpoint_every))
+    return LSPH_OK;
+  const char *out = rq->output;
+  const char *ck = rq->checkpoint ? rq->checkpoint : (strcmp(out, "-") ? out : NULL);
+  int rc;
+  if (ck && ((rc = write_run(r, "checkpoint", 0, e)) || (rc = lsph_file_save(r->f, ck, e))))
+    return rc;
+  r->last_ck = now;
+  if (!stop) return LSPH_OK;
+  *stopped = 1;
+  return lsph_fail(e, LSPH_EINTR, "interrupted at step %ld, t = %.6g s%s%s%s", r->s->steps,
+                   r->s->time, ck ? "; continue with --resume " : "", ck ? ck : "",
+                   ck ? "" : " (no checkpoint: output is stdout)");
+}
+
+/* The progress callback, every half second of wall time: the fraction done
+ * and a line of time, rate and ETA; a callback that returns non-zero stops
+ * the run (LSPH_EINTR). */
+static int progress(run_ctx *r, double now, lsph_error *e) {
+  if (!(now - r->last_progress > 0.5)) return LSPH_OK;
+  const lsph_sim *s = r->s;
+  const double end = r->end;
+  r->last_progress = now;
+  double rate = (s->steps - r->steps_start) / (now - r->wall0);
+  double frac = end > 0 ? s->time / end : 0;
+  double eta = (now - r->wall0) * (end - s->time) /
+               (s->time - r->t_start > 0 ? s->time - r->t_start : 1e-300);
+  if (r->c.max_steps > 0 && (double)s->steps / (double)r->c.max_steps > frac) {
+    /* the step count ends the run first */
+    frac = (double)s->steps / (double)r->c.max_steps;
+    eta = (r->c.max_steps - s->steps) / (rate > 0 ? rate : 1e-300);
+  }
+  char eb[32], text[160];
+  format_eta(eta, eb, sizeof eb);
+  snprintf(text, sizeof text, "t = %.4g s, %.0f steps/s, ETA %s", s->time, rate, eb);
+  if (lsph_progress(r->lg, frac > 1 ? 1 : frac, text))
+    return lsph_fail(e, LSPH_EINTR, "interrupted at step %ld, t = %.6g s", s->steps, s->time);
+  return LSPH_OK;
+}
+
+/* The step loop: statistics, warnings, records, the end, checkpoints and
+ * progress, then the step. The summary gets the steps and the time reached,
+ * except when a stop request ends the run. */
+static int step_loop(run_ctx *r, const char **status, lsph_error *e) {
+  lsph_sim *s = r->s;
+  int rc;
+  for (;;) {
+    if ((rc = lsph_sim_stats_get(s, &r->st, e))) break;
+    warn_once(r);
+    if (r->st.kinetic_energy > r->k.peak_ke) r->k.peak_ke = r->st.kinetic_energy;
+    if ((rc = record(r, e)) || at_end(r, status)) break;
+    double now = wall_now();
+    int stopped = 0;
+    if ((rc = checkpoint(r, now, &stopped, e))) {
+      if (stopped) return rc;
+      break;
+    }
+    if ((rc = progress(r, now, e)) || (rc = lsph_sim_step(s, e))) break;
+  }
+  r->sum->steps = s->steps;
+  r->sum->end_time = s->time;
+  return rc;
+}
+
+/* After a blow-up (LSPH_EBLOWUP): the last good state as the last snapshot,
+ * the series, and the guard's line as the status, in the output. */
+static int finish_blowup(run_ctx *r, lsph_error *e) {
+  lsph_sim *s = r->s;
+  const char *out = r->rq->output;
+  lsph_error e2 = {0};
+  char msg[sizeof e->msg];
+  snprintf(msg, sizeof msg, "%s", e->msg);
+  snprintf(r->sum->status, sizeof r->sum->status, "%.*s", (int)sizeof r->sum->status - 1, msg);
+  double tg = s->have_good ? s->good_time : s->time;
+  int wrc = write_snapshot(r, 1, tg, 1, &e2);
+  if (!wrc) wrc = write_run(r, msg, 0, &e2);
+  if (!wrc) wrc = save(r, out, &e2);
+  if (wrc)
+    return lsph_fail(e, LSPH_EBLOWUP, "%s: %s (and the output could not be written: %s)",
+                     r->name, msg, e2.msg);
+  return lsph_fail(e, LSPH_EBLOWUP, "%s: %s; last good state (t = %.6g s) kept in %s", r->name,
+                   msg, tg, strcmp(out, "-") ? out : "stdout");
+}
+
+/* The end of a run that reached its end: the log's lines, /run with the
+ * final state, and the output. */
+static int finish(run_ctx *r, const char *status, lsph_error *e) {
+  const lsph_sim *s = r->s;
+  const lsph_log *lg = r->lg;
+  snprintf(r->sum->status, sizeof r->sum->status, "%s", status);
+  lsph_logf(lg, LSPH_LOG_INFO,
+            "%s after %ld steps at t = %.6g s (%.1f s wall; neighbour lists built %ld times)",
+            status, s->steps, s->time, wall_now() - r->wall0, s->pairs.builds);
+  if (s->terrain)
+    lsph_logf(lg, LSPH_LOG_INFO, "terrain: %.0f particle-steps put back on the surface, in %ld "
+              "of %ld steps", s->terrain_held_total, s->terrain_held_steps, s->steps);
+  if (r->c.freeze_speed > 0)
+    lsph_logf(lg, LSPH_LOG_INFO, "rest economy: %.1f%% of the particle-evaluations skipped, "
+              "%zu particles held at rest at the end", 100.0 * s->evals_skipped /
+              (s->evals_total > 0 ? s->evals_total : 1.0), s->frozen);
+  int rc = write_run(r, status, 1, e);
+  if (!rc) rc = save(r, r->rq->output, e);
+  return rc;
+}
+
+/* The driver: load, then the dry run or the run (start, step loop, finish);
+ * one cleanup for every way out. */
 int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
                   const lsph_log *lg, lsph_run_summary *sum, lsph_error *e) {
   run_ctx r;
   memset(&r, 0, sizeof r);
   memset(sum, 0, sizeof *sum);
+  r.rq = rq;
+  r.lg = lg;
+  r.sum = sum;
   if (rq->threads > 0) omp_set_num_threads(rq->threads);
-  const char *in = rq->resume ? rq->resume : rq->input;
-  int rc = lsph_file_load(in, &r.f, e);
-  if (rc) return rc;
-  const char *name = lsph_file_name(r.f);
-  if ((rc = lsph_file_require(r.f, "/boundary", "seeded", e)) ||
-      (rc = lsph_file_require(r.f, "/fluid", "seeded", e)) ||
-      (rc = lsph_file_require(r.f, "/materials", "seeded", e))) {
-    free_ctx(&r);
-    return rc;
-  }
-  r.c = *cin;
-  if (rq->resume) {
-    if (!lsph_file_has(r.f, "/run/checkpoint")) {
-      lsph_fail(e, LSPH_EDATA, "%s: not a run file or checkpoint (no /run/checkpoint)", name);
-      free_ctx(&r); /* name belongs to r.f */
-      return LSPH_EDATA;
-    }
-    if ((rc = sph_controls_read(r.f, &r.c, e))) {
-      free_ctx(&r);
-      return rc;
-    }
-    sph_controls_resume(&r.c, cin); /* the stopping and output controls are the caller's */
-  }
-  lsph_meta meta = {0};
-  lsph_boundary b = {0};
-  lsph_fluid fl = {0};
-  lsph_materials mat = {0};
-  if ((rc = lsph_file_get_meta(r.f, &meta, e)) || (rc = lsph_file_read_boundary(r.f, &b, e)) ||
-      (rc = lsph_file_read_fluid(r.f, "/fluid", &fl, e)) ||
-      (rc = lsph_file_read_materials(r.f, &mat, e))) {
-    lsph_meta_free(&meta);
-    lsph_boundary_free(&b);
-    lsph_fluid_free(&fl);
-    lsph_materials_free(&mat);
-    free_ctx(&r);
-    return rc;
-  }
-  if (!fl.n) rc = lsph_fail(e, LSPH_EDATA, "%s: /fluid has no particles", name);
-  if (!rc) rc = lsph_sim_create(meta.dim, meta.spacing, &b, &fl, &mat, &r.c, &r.s, e);
-  r.dp = meta.spacing;
-  double origin[3] = {meta.origin[0], meta.origin[1], meta.origin[2]};
-  int dim = meta.dim;
-  lsph_meta_free(&meta);
-  sum->fluid = fl.n;
-  sum->boundary = b.n;
-  sum->dim = dim;
-  sum->dp = r.dp;
-  if (!rc && rq->dry_run)
-    sum->release_particles =
-        lsph_release_particles_across(&fl, &b, dim, r.dp, sum->release_normal);
-  lsph_boundary_free(&b);
-  lsph_fluid_free(&fl);
-  lsph_materials_free(&mat);
-  if (rc) {
-    if (rc == LSPH_EDATA && strncmp(e->msg, name, strlen(name))) {
-      char msg[sizeof e->msg];
-      snprintf(msg, sizeof msg, "%s", e->msg); /* lsph_fail writes into e->msg */
-      lsph_fail(e, rc, "%s: %s", name, msg);
-    }
-    free_ctx(&r);
-    return rc;
-  }
-  lsph_sim *s = r.s;
-  r.c = s->c; /* with the derived h_factor */
-  /* the seeded density is the hydrostatic state in the EOS of lsph-seed's
-   * c0: with another c0 the run's pressure is (c0 / c0_seed)^2 of it */
-  double c0_seed = 0;
-  if (!rq->resume && lsph_file_has_attr(r.f, "/source", "c0") &&
-      lsph_file_get_attr_f64(r.f, "/source", "c0", 1, &c0_seed, &(lsph_error){0}) == LSPH_OK &&
-      c0_seed > 0 && fabs(s->c0 / c0_seed - 1) > 1e-9)
-    lsph_logf(lg, LSPH_LOG_WARN,
-              "the mass was seeded at rest for c0 = %.6g m/s (/source), this run takes "
-              "%.6g m/s: it starts with %.3g times the hydrostatic pressure (give lsph-seed "
-              "the run's --gravity and --c0-beta, or lsph-run --c0 %.6g)",
-              c0_seed, s->c0, (s->c0 / c0_seed) * (s->c0 / c0_seed), c0_seed);
-  if (r.c.terrain_hold && lsph_file_has(r.f, dim == 3 ? "/terrain/elevation" : "/terrain/profile")) {
-    lsph_heightfield hf;
-    lsph_error he = {0};
-    if (lsph_heightfield_load(r.f, &hf, &he) == LSPH_OK) {
-      if (lsph_sim_set_terrain(s, &hf)) {
-        lsph_heightfield_free(&hf);
-        free_ctx(&r);
-        return lsph_fail(e, LSPH_ENOMEM, "run: out of memory for the terrain");
-      }
-    } else
-      lsph_logf(lg, LSPH_LOG_WARN, "the terrain is not held as a height function: %s", he.msg);
-  }
-  sum->h = s->k.h;
-  sum->c0 = s->c0;
-  sum->h_max = s->h_max;
-  if (dim == 3 && (rc = sph_maxima_init(&r.max, r.f, origin, e))) {
-    free_ctx(&r);
-    return rc;
-  }
-  lsph_sim_stats st;
-  if ((rc = lsph_sim_stats_get(s, &st, e))) {
-    free_ctx(&r);
-    return rc;
-  }
-  sum->dt0 = st.dt;
-  sum->dt0_limit = st.dt_limit;
-  sum->active_boundary = st.active_boundary;
-  double end = r.c.until_rest ? r.c.max_time : r.c.end_time;
-  if (rq->dry_run) {
-    /* memory: the solver's arrays (about 40 doubles a fluid particle, and
-     * the 32 packed for the pair loops; 27 and a friction flag a boundary
-     * particle), the neighbour grid, the neighbour lists (slots of 12 bytes
-     * for fluid pairs, 20 for boundary-fluid pairs) and the file image */
-    const sph_pairs *pl = &s->pairs;
-    sum->memory_bytes = (double)sum->fluid * (72 * 8 + 24) + (double)sum->boundary * (28 * 8 + 12) +
-                        (double)s->cells.ncell * 33 +
-                        (double)sum->fluid * 12.0 * (pl->slots_ff + pl->slots_fb) +
-                        (double)s->cells.nbactive * 20.0 * pl->slots_bf +
-                        (double)(sum->fluid * lsph_fluid_bytes_per_particle() +
-                                 sum->boundary * lsph_boundary_bytes_per_particle());
-    double t0 = wall_now();
-    int reps = 0;
-    do {
-      sph_evaluate(s, 0, e);
-      reps++;
-    } while (wall_now() - t0 < 0.2 && reps < 50);
-    double per_eval = (wall_now() - t0) / reps;
-    sum->est_steps = end / st.dt;
-    if (r.c.max_steps > 0 && (end <= 0 || sum->est_steps > (double)r.c.max_steps)) {
-      sum->est_steps = (double)r.c.max_steps;
-      end = sum->est_steps * st.dt;
-    }
-    sum->est_seconds = sum->est_steps * (r.c.integrator == LSPH_INTEGRATOR_PEC ? 1 : 2) * per_eval;
-    sum->end_time = end;
-    free_ctx(&r);
-    return LSPH_OK;
-  }
-  if (rq->resume) {
-    if ((rc = sph_checkpoint_read(s, &r.k, r.f, e)) || (rc = list_snapshots(&r, e))) {
-      free_ctx(&r);
-      return rc;
-    }
-    if (lsph_file_has(r.f, "/run/series/time") && (rc = sph_series_read(&r.ser, r.f, e))) {
-      free_ctx(&r);
-      return rc;
-    }
-    if ((rc = sph_maxima_read(&r.max, r.f, e))) {
-      free_ctx(&r);
-      return rc;
-    }
-    lsph_file_remove(r.f, "/run/final", e);
-  } else {
-    lsph_file_remove(r.f, "/run", e);
-    if ((rc = lsph_file_make_group(r.f, "/run/snapshots", e))) {
-      free_ctx(&r);
-      return rc;
-    }
-    r.k.next_snapshot = 0.0;
-    r.k.next_series = 0.0;
-    r.k.below_since = -1.0;
-    r.k.last_series_step = -1;
-  }
-  if ((rc = sph_controls_write(r.f, &r.c, e)) ||
-      (rc = lsph_file_append_history(r.f, rq->program ? rq->program : "run", rq->argc,
-                                     rq->argv, e))) {
-    free_ctx(&r);
-    return rc;
-  }
-  const char *out = rq->output;
-  double wall0 = wall_now(), last_progress = wall0, last_ck = wall0;
-  double t_start = s->time;
-  long steps_start = s->steps;
   const char *status = "completed";
-  int pairing_told = 0, held_told = 0;
-  for (;;) {
-    rc = lsph_sim_stats_get(s, &st, e);
-    if (rc) break;
-    if (!pairing_told && st.paired_share > 0.1) {
-      pairing_told = 1;
-      lsph_logf(lg, LSPH_LOG_WARN,
-                "pairing at step %ld, t = %.6g s: %.3g%% of the fluid sit closer than dp/4 to "
-                "a neighbour (particle %ld is %.3g dp from its nearest); the resolution is "
-                "halved there (--kernel wendland does not pair; --pairing-limit F stops the "
-                "run)",
-                s->steps, s->time, 100.0 * st.paired_share, st.closest_particle,
-                st.closest_pair_m / r.dp);
-    }
-    if (!held_told && st.terrain_held > LSPH_TERRAIN_HELD_WARN * (double)s->f.n) {
-      held_told = 1;
-      lsph_logf(lg, LSPH_LOG_WARN,
-                "the terrain held %.0f particles (%.2g%% of the fluid) in the step to t = %.6g s: "
-                "they had gone below the DEM's surface (terrain rougher than dp = %g m "
-                "resolves, or a heavy mass pressing its first row into the ground; a finer "
-                "spacing says whether it matters: docs/solver.md \"Terrain that holds\")",
-                st.terrain_held, 100.0 * st.terrain_held / (double)s->f.n, s->time, r.dp);
-    }
-    if (st.kinetic_energy > r.k.peak_ke) r.k.peak_ke = st.kinetic_energy;
-    int due = r.c.series_every > 0 ? s->time >= r.k.next_series : 1;
-    if (s->steps > r.k.last_series_step && due) {
-      if (sph_series_add(&r.ser, &st)) {
-        rc = lsph_fail(e, LSPH_ENOMEM, "run: out of memory for the series");
-        break;
-      }
-      r.k.last_series_step = s->steps;
-      if (r.c.series_every > 0)
-        while (r.k.next_series <= s->time) r.k.next_series += r.c.series_every;
-      if (r.max.on) {
-        lsph_fluid cur = {0};
-        if (lsph_sim_fluid(s, 0, &cur) == 0) sph_maxima_update(&r.max, &cur, r.dp, s->time);
-        lsph_fluid_free(&cur);
-      }
-      if (r.c.snapshot_every > 0 && s->time >= r.k.next_snapshot) {
-        if ((rc = write_snapshot(&r, 0, s->time, 0, e))) break;
-        while (r.k.next_snapshot <= s->time) r.k.next_snapshot += r.c.snapshot_every;
-      }
-    }
-    /* stopping */
-    if (r.c.until_rest) {
-      if (st.kinetic_energy <= r.c.rest_fraction * r.k.peak_ke) {
-        if (r.k.below_since < 0) r.k.below_since = s->time;
-        if (s->time - r.k.below_since >= r.c.rest_time) {
-          status = "rest";
-          break;
-        }
-      } else
-        r.k.below_since = -1.0;
-      if (s->time >= r.c.max_time) {
-        status = "max-time";
-        break;
-      }
-    } else if ((r.c.end_time > 0 || !r.c.max_steps) && s->time >= r.c.end_time)
-      break;
-    if (r.c.max_steps > 0 && s->steps >= r.c.max_steps) {
-      status = "max-steps";
-      break;
-    }
-    double now = wall_now();
-    int stop = rq->stop && *rq->stop;
-    if (stop || (rq->checkpoint && rq->checkpoint_every > 0 && now - last_ck >= rq->checkpoint_every)) {
-      const char *ck = rq->checkpoint ? rq->checkpoint : (strcmp(out, "-") ? out : NULL);
-      if (ck) {
-        if ((rc = write_run(&r, "checkpoint", 0, e)) || (rc = lsph_file_save(r.f, ck, e))) break;
-      }
-      last_ck = now;
-      if (stop) {
-        rc = lsph_fail(e, LSPH_EINTR, "interrupted at step %ld, t = %.6g s%s%s%s", s->steps,
-                       s->time, ck ? "; continue with --resume " : "", ck ? ck : "",
-                       ck ? "" : " (no checkpoint: output is stdout)");
-        free_ctx(&r);
-        return rc;
-      }
-    }
-    if (now - last_progress > 0.5) {
-      last_progress = now;
-      double rate = (s->steps - steps_start) / (now - wall0);
-      double frac = end > 0 ? s->time / end : 0;
-      double eta = (now - wall0) * (end - s->time) / (s->time - t_start > 0 ? s->time - t_start : 1e-300);
-      if (r.c.max_steps > 0 && (double)s->steps / (double)r.c.max_steps > frac) {
-        /* the step count ends the run first */
-        frac = (double)s->steps / (double)r.c.max_steps;
-        eta = (r.c.max_steps - s->steps) / (rate > 0 ? rate : 1e-300);
-      }
-      char eb[32], text[160];
-      format_eta(eta, eb, sizeof eb);
-      snprintf(text, sizeof text, "t = %.4g s, %.0f steps/s, ETA %s", s->time, rate, eb);
-      if (lsph_progress(lg, frac > 1 ? 1 : frac, text)) {
-        rc = lsph_fail(e, LSPH_EINTR, "interrupted at step %ld, t = %.6g s", s->steps, s->time);
-        break;
-      }
-    }
-    rc = lsph_sim_step(s, e);
-    if (rc) break;
-  }
-  sum->steps = s->steps;
-  sum->end_time = s->time;
-  if (rc == LSPH_EDATA && !strncmp(e->msg, "blow-up", 7)) {
-    /* keep the last good state as the last snapshot, and the series */
-    lsph_error e2 = {0};
-    char msg[sizeof e->msg];
-    snprintf(msg, sizeof msg, "%s", e->msg);
-    snprintf(sum->status, sizeof sum->status, "%.*s", (int)sizeof sum->status - 1, msg);
-    double tg = s->have_good ? s->good_time : s->time;
-    int wrc = write_snapshot(&r, 1, tg, 1, &e2);
-    if (!wrc) wrc = write_run(&r, msg, 0, &e2);
-    if (!wrc) wrc = save(&r, out, &e2);
-    if (wrc)
-      lsph_fail(e, LSPH_EDATA, "%s: %s (and the output could not be written: %s)", name, msg, e2.msg);
-    else
-      lsph_fail(e, LSPH_EDATA, "%s: %s; last good state (t = %.6g s) kept in %s", name, msg, tg,
-                strcmp(out, "-") ? out : "stdout");
-    free_ctx(&r);
-    return LSPH_EDATA;
-  }
-  if (rc) {
-    free_ctx(&r);
-    return rc;
-  }
-  snprintf(sum->status, sizeof sum->status, "%s", status);
-  long builds = s->pairs.builds;
-  lsph_logf(lg, LSPH_LOG_INFO,
-            "%s after %ld steps at t = %.6g s (%.1f s wall; neighbour lists built %ld times)",
-            status, s->steps, s->time, wall_now() - wall0, builds);
-  if (s->terrain)
-    lsph_logf(lg, LSPH_LOG_INFO, "terrain: %.0f particle-steps put back on the surface, in %ld "
-              "of %ld steps", s->terrain_held_total, s->terrain_held_steps, s->steps);
-  if (r.c.freeze_speed > 0)
-    lsph_logf(lg, LSPH_LOG_INFO, "rest economy: %.1f%% of the particle-evaluations skipped, "
-              "%zu particles held at rest at the end", 100.0 * s->evals_skipped /
-              (s->evals_total > 0 ? s->evals_total : 1.0), s->frozen);
-  if ((rc = write_run(&r, status, 1, e)) || (rc = save(&r, out, e))) {
-    free_ctx(&r);
-    return rc;
+  int rc = load(&r, cin, e);
+  if (!rc) rc = setup(&r, e);
+  if (!rc && rq->dry_run)
+    dry_run(&r, e);
+  else if (!rc && !(rc = start(&r, e))) {
+    rc = step_loop(&r, &status, e);
+    if (rc == LSPH_EBLOWUP) rc = finish_blowup(&r, e);
+    else if (!rc) rc = finish(&r, status, e);
   }
   free_ctx(&r);
-  return LSPH_OK;
+  return rc;
 }

@@ -1,5 +1,6 @@
 /* Every guard of lsph-run provoked on purpose (docs/solver.md, "Guards"):
- * each stops the run with LSPH_EDATA and one message naming the step, the
+ * each stops the run with LSPH_EBLOWUP (the code, not the message, tells a
+ * blow-up from other errors; lsph-run exits 1 for it) and one message naming the step, the
  * time, the particle (its row) and the cause, and the last good state stays
  * available. A 2D water column in a tank (a = 0.2 m, dp = a/10) is the scene;
  * one particle or one control is spoiled per case (pairing: every other
@@ -115,7 +116,11 @@ static void expect(const char *name, spoil_fn spoil, int steps, const char *caus
     CHECK(rc == 0, "%s: ran without a guard: %s", name, e.msg);
     return;
   }
-  CHECK(rc == LSPH_EDATA, "%s: stopped with a data error (rc %d)", name, rc);
+  CHECK(rc == LSPH_EBLOWUP, "%s: stopped as a blow-up (rc %d, LSPH_EBLOWUP is %d)", name, rc,
+        LSPH_EBLOWUP);
+  CHECK(e.code == LSPH_EBLOWUP, "%s: the record's code is the blow-up's (%d)", name, e.code);
+  CHECK(lsph_exit_code(rc) == 1, "%s: exit status 1, as lsph-run --help says (%d)", name,
+        lsph_exit_code(rc));
   CHECK(strstr(e.msg, cause) != NULL, "%s: the cause '%s' is named: %s", name, cause, e.msg);
   CHECK(strchr(e.msg, '\n') == NULL, "%s: one line", name);
   CHECK(good, "%s: the last good state is finite", name);

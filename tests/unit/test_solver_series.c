@@ -11,7 +11,9 @@
  *    dt = 0.125 h^2 / nu_max.
  *  - front and rear along the travel direction (+x on flat ground): the
  *    rear stays at the back wall, the front runs out to the far wall and
- *    its speed is positive during the surge. */
+ *    its speed is positive during the surge.
+ *  - a blow-up: the driver returns LSPH_EBLOWUP and keeps the last good
+ *    state; a data error stays LSPH_EDATA. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -221,10 +223,71 @@ static void viscous_limit(const char *dir) {
   remove_run(in, out);
 }
 
+/* A blow-up through the driver, told by its code: the time-step factors of
+ * eq (28) at 5 (tests/cli/run.sh's unstable run) stop the run with
+ * LSPH_EBLOWUP, a line naming the file and the guard, and the last good
+ * state kept in the output as the last snapshot; a data error (resuming a
+ * file that is no run file) stays LSPH_EDATA. lsph-run exits 1 for both
+ * (its --help, "Exit status"). */
+static void blow_up(const char *dir) {
+  char in[1024], out[1024];
+  snprintf(in, sizeof in, "%s/unstable.h5", dir);
+  snprintf(out, sizeof out, "%s/unstable_run.h5", dir);
+  if (write_scene(in, 1e-3)) return;
+  lsph_solver_controls c;
+  lsph_solver_defaults(&c);
+  c.end_time = 0.5;
+  c.cfl = 5;
+  c.force_factor = 5;
+  lsph_run_request rq;
+  memset(&rq, 0, sizeof rq);
+  rq.input = in;
+  rq.output = out;
+  rq.program = "test_solver_series";
+  lsph_run_summary sum;
+  lsph_error e = {0};
+  int rc = lsph_run_file(&rq, &c, NULL, &sum, &e);
+  printf("unstable: rc %d after %ld steps: %s\n", rc, sum.steps, e.msg);
+  CHECK(rc == LSPH_EBLOWUP && e.code == LSPH_EBLOWUP, "stopped as a blow-up: rc %d, code %d "
+        "(LSPH_EBLOWUP %d)", rc, e.code, LSPH_EBLOWUP);
+  CHECK(lsph_exit_code(rc) == 1, "a blow-up exits 1 (%d)", lsph_exit_code(rc));
+  CHECK(!strncmp(e.msg, in, strlen(in)) && strstr(e.msg, ": blow-up at step ") &&
+        strstr(e.msg, "; last good state (t = ") && strstr(e.msg, out),
+        "the line names the file, the guard and the output: %s", e.msg);
+  CHECK(!strncmp(sum.status, "blow-up at step ", 16), "summary status: %s", sum.status);
+  lsph_file *f = NULL;
+  CHECK(lsph_file_load(out, &f, &e) == 0, "%s: %s", out, e.msg);
+  if (f) {
+    char g[64], last[64] = "";
+    for (int k = 0;; k++) {
+      snprintf(g, sizeof g, "/run/snapshots/%06d", k);
+      if (!lsph_file_has(f, g)) break;
+      snprintf(last, sizeof last, "%s", g);
+    }
+    int64_t good = 0;
+    CHECK(last[0] && lsph_file_get_attr_i64(f, last, "last_good", &good, &e) == 0 && good == 1,
+          "the last snapshot (%s) is the last good state", last[0] ? last : "none");
+    char *st = lsph_file_get_attr_str(f, "/run", "status", &e);
+    CHECK(st && !strncmp(st, "blow-up at step ", 16), "/run status %s", st ? st : "(none)");
+    free(st);
+    CHECK(!lsph_file_has(f, "/run/final"), "no final state after a blow-up");
+    lsph_file_close(f);
+  }
+  memset(&rq, 0, sizeof rq);
+  rq.resume = in;
+  rq.output = out;
+  rc = lsph_run_file(&rq, &c, NULL, &sum, &e);
+  CHECK(rc == LSPH_EDATA && e.code == LSPH_EDATA && strstr(e.msg, "no /run/checkpoint"),
+        "a data error is no blow-up: rc %d: %s", rc, e.msg);
+  CHECK(lsph_exit_code(rc) == 1, "a data error exits 1 (%d)", lsph_exit_code(rc));
+  remove_run(in, out);
+}
+
 int main(void) {
   const char *dir = test_tmpdir();
   until_rest(dir);
   viscous_limit(dir);
+  blow_up(dir);
   rmdir(dir);
   return test_summary("solver_series");
 }

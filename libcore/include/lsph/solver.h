@@ -87,7 +87,7 @@ struct lsph_heightfield;
 int lsph_sim_set_terrain(lsph_sim *s, struct lsph_heightfield *t);
 
 /* Advance one time step. A blow-up (NaN, density out of band, a particle
- * through a boundary or out of the domain) fails with LSPH_EDATA and a line
+ * through a boundary or out of the domain) fails with LSPH_EBLOWUP and a line
  * naming step, time, particle and cause; the state before it stays
  * available through lsph_sim_fluid(s, 1, ...). */
 int lsph_sim_step(lsph_sim *s, lsph_error *e);
@@ -169,7 +169,10 @@ typedef struct lsph_run_summary {
 } lsph_run_summary;
 
 /* With resume, the physics controls come from the file; c supplies only the
- * stopping and output controls (the RUN group of lsph/run_controls.h). */
+ * stopping and output controls (the RUN group of lsph/run_controls.h).
+ * A blow-up returns LSPH_EBLOWUP ("FILE: blow-up at step ...; last good
+ * state (t = T s) kept in OUT"), with the last good state written to OUT as
+ * the last snapshot and the guard's line as /run/status and sum->status. */
 int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *c,
                   const lsph_log *lg, lsph_run_summary *sum, lsph_error *e);
 

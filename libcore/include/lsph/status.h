@@ -16,7 +16,11 @@ enum lsph_status {
   LSPH_EUSAGE = 2,  /* bad option values (the caller's mistake) */
   LSPH_ENOMEM = 3,  /* allocation failed or would exceed the memory limit */
   LSPH_EIO = 4,     /* reading or writing a file failed */
-  LSPH_EINTR = 5    /* interrupted by the user (signal, progress callback) */
+  LSPH_EINTR = 5,   /* interrupted by the user (signal, progress callback) */
+  LSPH_EBLOWUP = 6  /* a run stopped by a guard of the solver (libcore/sph/guards.c:
+                     * a non-finite or out-of-band state, a particle through a
+                     * boundary or out of the domain, a collapsed time step,
+                     * pairing over its limit); its line starts "blow-up at step" */
 };
 
 typedef struct lsph_error {
@@ -32,8 +36,8 @@ int lsph_fail(lsph_error *e, int code, const char *fmt, ...)
 /* Clear an error record. */
 void lsph_error_clear(lsph_error *e);
 
-/* Exit status a tool should use for a library status: 0, 1 (data/run-time)
- * or 2 (usage). */
+/* Exit status a tool should use for a library status: 0, 1 (data/run-time,
+ * a blow-up included) or 2 (usage). */
 int lsph_exit_code(int status);
 
 #ifdef __cplusplus
