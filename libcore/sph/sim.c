@@ -136,10 +136,9 @@ static void initial_direction(lsph_sim *s) {
   }
 }
 
-int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_fluid *fin,
-                    const lsph_materials *mat, const lsph_solver_controls *c,
-                    lsph_sim **out, lsph_error *e) {
-  *out = NULL;
+/* The scene's and the controls' checks, before anything is allocated. */
+static int check_scene(int dim, double dp, const lsph_fluid *fin, const lsph_materials *mat,
+                       const lsph_solver_controls *c, lsph_error *e) {
   if (dim != 2 && dim != 3) return lsph_fail(e, LSPH_EDATA, "scene: dim %d is not 2 or 3", dim);
   if (!(dp > 0)) return lsph_fail(e, LSPH_EDATA, "scene: particle spacing %g is not positive", dp);
   if (!fin || !fin->n) return lsph_fail(e, LSPH_EDATA, "scene: no fluid particles");
@@ -177,7 +176,15 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
   if (plastic && c->viscous_form == LSPH_VISCOUS_MORRIS)
     return lsph_fail(e, LSPH_EUSAGE, "controls: the elasto-plastic model takes the stress "
                      "form of the viscous force, not morris");
-  lsph_sim *s = calloc(1, sizeof *s);
+  return LSPH_OK;
+}
+
+/* The sim (*out, also on failure, for the caller to free) with its arrays,
+ * the controls, the kernel and the materials' constants. */
+static int sim_alloc(int dim, double dp, size_t nb, size_t nf, const lsph_materials *mat,
+                     const lsph_solver_controls *c, lsph_sim **out, lsph_error *e) {
+  const int plastic = c->rheology == LSPH_RHEO_ELASTOPLASTIC;
+  lsph_sim *s = *out = calloc(1, sizeof *s);
   if (!s) return lsph_fail(e, LSPH_ENOMEM, "scene: out of memory");
   s->dim = dim;
   s->dp = dp;
@@ -189,13 +196,10 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
   sph_kernel_init(&s->k, c->kernel, dim, hf * dp);
   s->nmat = mat->n;
   s->mat = calloc(mat->n, sizeof *s->mat);
-  size_t nb = bin ? bin->n : 0, nf = fin->n;
   if (!s->mat || fluid_alloc(&s->f, nf, plastic) || boundary_alloc(&s->b, nb) ||
       !(s->perm = calloc(nb + nf + 1, sizeof *s->perm)) ||
-      !(s->scratch = calloc(nb + nf + 1, sizeof *s->scratch))) {
-    lsph_sim_free(s);
+      !(s->scratch = calloc(nb + nf + 1, sizeof *s->scratch)))
     return lsph_fail(e, LSPH_ENOMEM, "scene: out of memory for %zu particles", nb + nf);
-  }
   for (size_t q = 0; q < mat->n; q++) {
     s->mat[q].rho0 = mat->m[q].density;
     s->mat[q].mu_b = mat->m[q].viscosity;
@@ -211,35 +215,56 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     s->mat[q].tan_phi_basal = tan(phib * M_PI / 180.0);
   }
   s->plastic = plastic;
-  /* h_max: the larger of the mass's thickness and its fall height to the
-   * lowest terrain within its reach (fall_height.c) */
-  double fz0 = INFINITY, fz1 = -INFINITY;
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  return LSPH_OK;
+}
+
+/* The scene's extent: the fluid's box and height range, the boundary's
+ * box; a non-finite position is refused. */
+typedef struct scene_box {
+  double lo[3], hi[3];   /* the fluid */
+  double blo[3], bhi[3]; /* the boundary */
+  double fz0, fz1;       /* the fluid's lowest and highest z */
+} scene_box;
+
+static int scene_extent(int dim, const lsph_boundary *bin, const lsph_fluid *fin, scene_box *x,
+                        lsph_error *e) {
+  size_t nb = bin ? bin->n : 0, nf = fin->n;
+  x->fz0 = INFINITY, x->fz1 = -INFINITY;
+  for (int a = 0; a < 3; a++) x->lo[a] = x->blo[a] = INFINITY, x->hi[a] = x->bhi[a] = -INFINITY;
   for (size_t i = 0; i < nf; i++) {
     double p[3] = {fin->x[i], dim == 2 ? 0.0 : fin->y[i], fin->z[i]};
     for (int a = 0; a < 3; a++) {
       if (!isfinite(p[a]))
-        return lsph_sim_free(s), lsph_fail(e, LSPH_EDATA, "fluid: particle %zu has a non-finite position", i);
-      if (p[a] < lo[a]) lo[a] = p[a];
-      if (p[a] > hi[a]) hi[a] = p[a];
+        return lsph_fail(e, LSPH_EDATA, "fluid: particle %zu has a non-finite position", i);
+      if (p[a] < x->lo[a]) x->lo[a] = p[a];
+      if (p[a] > x->hi[a]) x->hi[a] = p[a];
     }
-    if (fin->z[i] < fz0) fz0 = fin->z[i];
-    if (fin->z[i] > fz1) fz1 = fin->z[i];
+    if (fin->z[i] < x->fz0) x->fz0 = fin->z[i];
+    if (fin->z[i] > x->fz1) x->fz1 = fin->z[i];
   }
-  double blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (size_t i = 0; i < nb; i++) {
     double p[3] = {bin->x[i], dim == 2 ? 0.0 : bin->y[i], bin->z[i]};
     for (int a = 0; a < 3; a++) {
       if (!isfinite(p[a]))
-        return lsph_sim_free(s), lsph_fail(e, LSPH_EDATA, "boundary: particle %zu has a non-finite position", i);
-      if (p[a] < blo[a]) blo[a] = p[a];
-      if (p[a] > bhi[a]) bhi[a] = p[a];
+        return lsph_fail(e, LSPH_EDATA, "boundary: particle %zu has a non-finite position", i);
+      if (p[a] < x->blo[a]) x->blo[a] = p[a];
+      if (p[a] > x->bhi[a]) x->bhi[a] = p[a];
     }
   }
-  double thick = fz1 - fz0 + dp, fall = lsph_fall_height(dim, bin, fin, mat);
+  return LSPH_OK;
+}
+
+/* c0 from the mass's thickness and its fall height to the lowest terrain
+ * within its reach (h_max, fall_height.c), and the elasto-plastic moduli
+ * and damping that follow from it. */
+static int sound_speed(lsph_sim *s, const lsph_boundary *bin, const lsph_fluid *fin,
+                       const lsph_materials *mat, const scene_box *x, lsph_error *e) {
+  const lsph_solver_controls *c = &s->c;
+  const int plastic = s->plastic;
+  double thick = x->fz1 - x->fz0 + s->dp, fall = lsph_fall_height(s->dim, bin, fin, mat);
   s->c0 = lsph_sound_speed_sized(thick, fall, c->h_max, c->c0, c->c0_beta, s->gravity, &s->h_max);
   if (!(s->c0 > 0))
-    return lsph_sim_free(s), lsph_fail(e, LSPH_EUSAGE, "controls: speed of sound %g is not positive", s->c0);
+    return lsph_fail(e, LSPH_EUSAGE, "controls: speed of sound %g is not positive", s->c0);
   /* G from the given modulus or from the EOS's bulk modulus K = rho0 c0^2
    * and Poisson's ratio (plasticity.h) */
   for (size_t q = 0; q < s->nmat; q++) {
@@ -251,54 +276,70 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
      * shear viscosity Monaghan's artificial viscosity of alpha = a has */
     s->mat[q].mu_damping = plastic ? c->ep_damping * s->mat[q].rho0 * s->k.h * s->c0 / 8.0 : 0.0;
   }
-  /* lattice over boundary and fluid */
+  return LSPH_OK;
+}
+
+/* The cell lattice over boundary and fluid, and the domain the guards keep
+ * the fluid in (none without a boundary). */
+static int lattice_domain(lsph_sim *s, size_t nb, const scene_box *x, lsph_error *e) {
   double llo[3], lhi[3];
   for (int a = 0; a < 3; a++) {
-    llo[a] = nb && blo[a] < lo[a] ? blo[a] : lo[a];
-    lhi[a] = nb && bhi[a] > hi[a] ? bhi[a] : hi[a];
+    llo[a] = nb && x->blo[a] < x->lo[a] ? x->blo[a] : x->lo[a];
+    lhi[a] = nb && x->bhi[a] > x->hi[a] ? x->bhi[a] : x->hi[a];
   }
-  sph_lattice_init(&s->lat, dim, s->k.support + SPH_PAIRS_SKIN * s->k.h, llo, lhi);
-  if (nb) {
-    double cells = 1;
-    for (int a = 0; a < 3; a++) cells *= (double)s->lat.n[a];
-    if (cells > 9e18)
-      return lsph_sim_free(s), lsph_fail(e, LSPH_EDATA, "boundary: extent too large for the cell lattice");
-    s->has_domain = 1;
-    for (int a = 0; a < 3; a++) {
-      s->dom_lo[a] = blo[a] - 2.0 * s->k.support;
-      s->dom_hi[a] = bhi[a] + 2.0 * s->k.support;
-    }
-    s->dom_lo[2] = blo[2] - s->k.support;
-    if (dim == 2) s->dom_lo[1] = -1.0, s->dom_hi[1] = 1.0;
+  sph_lattice_init(&s->lat, s->dim, s->k.support + SPH_PAIRS_SKIN * s->k.h, llo, lhi);
+  if (!nb) return LSPH_OK;
+  double cells = 1;
+  for (int a = 0; a < 3; a++) cells *= (double)s->lat.n[a];
+  if (cells > 9e18)
+    return lsph_fail(e, LSPH_EDATA, "boundary: extent too large for the cell lattice");
+  s->has_domain = 1;
+  for (int a = 0; a < 3; a++) {
+    s->dom_lo[a] = x->blo[a] - 2.0 * s->k.support;
+    s->dom_hi[a] = x->bhi[a] + 2.0 * s->k.support;
   }
-  /* boundary sorted by lattice cell */
+  s->dom_lo[2] = x->blo[2] - s->k.support;
+  if (s->dim == 2) s->dom_lo[1] = -1.0, s->dom_hi[1] = 1.0;
+  return LSPH_OK;
+}
+
+/* The boundary, sorted by lattice cell, with unit normals. */
+static int load_boundary(lsph_sim *s, const lsph_boundary *bin, lsph_error *e) {
   sph_boundary_state *b = &s->b;
-  if (nb) {
-    if (sph_lattice_sort(&s->lat, nb, bin->x, bin->y, bin->z, b->key, s->perm)) {
-      lsph_sim_free(s);
-      return lsph_fail(e, LSPH_ENOMEM, "boundary: out of memory");
-    }
-    for (size_t k = 0; k < nb; k++) {
-      size_t i = s->perm[k];
-      b->x[k] = bin->x[i];
-      b->y[k] = dim == 2 ? 0.0 : bin->y[i];
-      b->z[k] = bin->z[i];
-      double nn = sqrt(bin->nx[i] * bin->nx[i] + bin->ny[i] * bin->ny[i] + bin->nz[i] * bin->nz[i]);
-      if (!(nn > 0)) nn = 1;
-      b->nx[k] = bin->nx[i] / nn;
-      b->ny[k] = bin->ny[i] / nn;
-      b->nz[k] = bin->nz[i] / nn;
-      b->vol[k] = bin->volume[i] > 0 ? bin->volume[i] : (dim == 2 ? dp * dp : dp * dp * dp);
-      b->kind[k] = bin->kind[i];
-      b->friction[k] = bin->friction[i];
-      b->layer[k] = bin->layer[i];
-      b->rho0[k] = s->mat[0].rho0;
-      b->rho[k] = s->mat[0].rho0;
-    }
+  const size_t nb = bin ? bin->n : 0;
+  const int dim = s->dim;
+  const double dp = s->dp;
+  if (!nb) return LSPH_OK;
+  if (sph_lattice_sort(&s->lat, nb, bin->x, bin->y, bin->z, b->key, s->perm))
+    return lsph_fail(e, LSPH_ENOMEM, "boundary: out of memory");
+  for (size_t k = 0; k < nb; k++) {
+    size_t i = s->perm[k];
+    b->x[k] = bin->x[i];
+    b->y[k] = dim == 2 ? 0.0 : bin->y[i];
+    b->z[k] = bin->z[i];
+    double nn = sqrt(bin->nx[i] * bin->nx[i] + bin->ny[i] * bin->ny[i] + bin->nz[i] * bin->nz[i]);
+    if (!(nn > 0)) nn = 1;
+    b->nx[k] = bin->nx[i] / nn;
+    b->ny[k] = bin->ny[i] / nn;
+    b->nz[k] = bin->nz[i] / nn;
+    b->vol[k] = bin->volume[i] > 0 ? bin->volume[i] : (dim == 2 ? dp * dp : dp * dp * dp);
+    b->kind[k] = bin->kind[i];
+    b->friction[k] = bin->friction[i];
+    b->layer[k] = bin->layer[i];
+    b->rho0[k] = s->mat[0].rho0;
+    b->rho[k] = s->mat[0].rho0;
   }
-  /* fluid; the density follows the file's pressure through this run's EOS
-   * when a pressure is given */
+  return LSPH_OK;
+}
+
+/* The fluid in the file's order; the density follows the file's pressure
+ * through this run's EOS when a pressure is given. Then the initial centre
+ * of mass. */
+static void load_fluid(lsph_sim *s, const lsph_fluid *fin) {
   sph_fluid_state *f = &s->f;
+  const size_t nf = fin->n;
+  const int dim = s->dim;
+  const double dp = s->dp;
   int has_p = 0;
   for (size_t i = 0; i < nf; i++)
     if (fin->p[i] != 0.0) has_p = 1;
@@ -327,8 +368,27 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_flu
     s->com0[2] += f->m[i] * f->z[i];
   }
   for (int a = 0; a < 3; a++) s->com0[a] /= mt;
-  int rc = sph_guard_finite(s, NULL, e);
-  if (!rc) rc = sph_evaluate(s, 1, e);
+}
+
+/* Checks, allocation, the scene's extent, c0, the lattice and domain, the
+ * boundary and the fluid, then the first evaluation; one cleanup. */
+int lsph_sim_create(int dim, double dp, const lsph_boundary *bin, const lsph_fluid *fin,
+                    const lsph_materials *mat, const lsph_solver_controls *c,
+                    lsph_sim **out, lsph_error *e) {
+  *out = NULL;
+  int rc = check_scene(dim, dp, fin, mat, c, e);
+  if (rc) return rc;
+  const size_t nb = bin ? bin->n : 0;
+  lsph_sim *s = NULL;
+  scene_box x;
+  if (!(rc = sim_alloc(dim, dp, nb, fin->n, mat, c, &s, e)) &&
+      !(rc = scene_extent(dim, bin, fin, &x, e)) &&
+      !(rc = sound_speed(s, bin, fin, mat, &x, e)) && !(rc = lattice_domain(s, nb, &x, e)) &&
+      !(rc = load_boundary(s, bin, e))) {
+    load_fluid(s, fin);
+    rc = sph_guard_finite(s, NULL, e);
+    if (!rc) rc = sph_evaluate(s, 1, e);
+  }
   if (rc) {
     lsph_sim_free(s);
     return rc;
