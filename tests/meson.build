@@ -67,6 +67,7 @@ cli_tests = {
   'run_target': 'cli/run_target.sh',
   'run_rest': 'cli/run_rest.sh',
   'run_yield': 'cli/run_yield.sh',
+  'run_dilatancy': 'cli/run_dilatancy.sh',
   'xdmf': 'cli/xdmf.sh',
   'gis': 'cli/gis.sh',
   'field_incline': 'cli/field_incline.sh',

@@ -104,9 +104,15 @@ int lsph_material_validate(const lsph_material *m, const char *what, lsph_error 
     for (char *c = label; *c; c++)
       if (*c == '_') *c = ' ';
     lsph_material_range(k, range, sizeof range);
-    return lsph_fail(e, LSPH_EDATA, "%s: %s %g %s is not in %s", what, label, v, r->units,
-                     range);
+    return lsph_fail(e, LSPH_EDATA, "%s: %s %g%s%s is not in %s", what, label, v,
+                     *r->units ? " " : "", r->units, range);
   }
+  /* dilation beyond friction would do work that the friction does not
+   * dissipate (psi <= phi, Vermeer & de Borst 1984) */
+  if (m->dilatancy_angle_deg > m->friction_angle_deg)
+    return lsph_fail(e, LSPH_EDATA,
+                     "%s: dilatancy angle %g degrees is larger than the friction angle %g", what,
+                     m->dilatancy_angle_deg, m->friction_angle_deg);
   return LSPH_OK;
 }
 

@@ -50,7 +50,9 @@ static const char *component(int n, int k) {
 
 /* Written by files before the column was kept: read when present. */
 static int optional_column(int group, const char *name) {
-  return group == SPH_CK_LAGGED && !strcmp(name, "wall_kind");
+  return (group == SPH_CK_LAGGED && !strcmp(name, "wall_kind")) ||
+         (group == SPH_CK_STATE && (!strcmp(name, "plastic_volume_strain") ||
+                                    !strcmp(name, "plastic_shear_strain"))); /* 0 before them */
 }
 
 /* One field's columns: write (dir 0) or read (dir 1). */

@@ -86,7 +86,13 @@ enum { SPH_CK_STATE = 1, SPH_CK_LAGGED = 2, SPH_CK_REST = 4 };
   /* the elasto-plastic model's friction boundary per evaluation (forces.c):                       \
    * the scale of the tangential wall-stress force */                                              \
   X(double, wall_r, 1, SPH_PLASTIC, SPH_KEPT, 0, "", "1",                                          \
-    "scale of the tangential wall-stress force (friction bound)")
+    "scale of the tangential wall-stress force (friction bound)")                                  \
+  /* the elasto-plastic model's dilation (plasticity.h): the reference                             \
+   * density of the EOS is rho0 exp(-evp) */                                                       \
+  X(double, evp, 1, SPH_PLASTIC, SPH_KEPT, SPH_CK_STATE, "plastic_volume_strain", "1",             \
+    "plastic volumetric strain, dilation positive (elasto-plastic, psi > 0)")                      \
+  X(double, gp, 1, SPH_PLASTIC, SPH_KEPT, SPH_CK_STATE, "plastic_shear_strain", "1",               \
+    "accumulated plastic shear strain (elasto-plastic)")
 
 #define SPH_FLUID_VECTORS(X)                                                                       \
   X(double, tau, T_N, SPH_ALL, SPH_KEPT, SPH_CK_REST, "tau", "Pa", "viscous stress tensor")        \

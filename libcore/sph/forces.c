@@ -49,7 +49,7 @@ void sph_fluid_pressure(lsph_sim *s) {
   const int plastic = s->plastic;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < f->n; i++) {
-    double rho = f->rho[i], rho0 = s->mat[f->mat[i]].rho0;
+    double rho = f->rho[i], rho0 = sph_rho_ref(s, i);
     f->p[i] = sph_eos_pressure(rho, rho0, c0);
     /* the elasto-plastic model's tension cut-off (plasticity.h) */
     if (plastic && f->p[i] < 0.0) f->p[i] = 0.0;

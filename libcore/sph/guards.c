@@ -31,6 +31,7 @@
 #include <stdio.h>
 
 #include "state.h"
+#include "plasticity.h"
 
 static int blow_up(lsph_sim *s, size_t i, const char *cause, lsph_error *e) {
   const sph_fluid_state *f = &s->f;
@@ -92,7 +93,7 @@ int sph_guard_state(lsph_sim *s, lsph_error *e) {
   int why = 0;
   for (size_t i = 0; i < f->n; i++) {
     int w = 0;
-    double r = f->rho[i] / s->mat[f->mat[i]].rho0 - 1.0;
+    double r = f->rho[i] / sph_rho_ref(s, i) - 1.0;
     if (!isfinite(f->ax[i]) || !isfinite(f->ay[i]) || !isfinite(f->az[i]) ||
         !isfinite(f->drho[i]) || !isfinite(f->p[i]))
       w = 1;

@@ -23,14 +23,20 @@
  * (predictor: from sig0 by h dsig; corrector: 2 (sig0 + h dsig) - sig0,
  * with h = dt/2, the form of eqs 25-27), each stage returned onto the yield
  * surface at the pressure of the stage's density (plasticity.h); a density
- * below rho0 is raised to it (the tension cut-off, p >= 0): a mass that
- * opens does not pull. */
+ * below the reference density (rho0, less the dilation) is raised to it
+ * (the tension cut-off, p >= 0): a mass that opens does not pull. The
+ * corrector also adds the step's plastic shear strain and dilation. */
 static void stress_stage(lsph_sim *s, size_t i, double h, int corrector) {
   sph_fluid_state *f = &s->f;
   const sph_material_row *m = &s->mat[f->mat[i]];
-  if (f->rho[i] < m->rho0) f->rho[i] = m->rho0; /* the tension cut-off */
-  const double p = sph_eos_pressure(f->rho[i], m->rho0, s->c0);
+  const double r0 = sph_rho_ref(s, i);
+  if (f->rho[i] < r0) f->rho[i] = r0; /* the tension cut-off */
+  const double p = sph_eos_pressure(f->rho[i], r0, s->c0);
   double sg[T_N];
+  if (corrector) { /* the step's plastic flow and dilation, from its elastic trial */
+    for (int t = 0; t < T_N; t++) sg[t] = f->sig0[t][i] + 2.0 * h * f->dsig[t][i];
+    sph_ep_flow(sg, m, p, &f->gp[i], &f->evp[i]);
+  }
   for (int t = 0; t < T_N; t++) sg[t] = f->sig0[t][i] + h * f->dsig[t][i];
   if (corrector) {
     sph_ep_return(sg, m->cohesion, m->tan_phi, p);

@@ -11,9 +11,14 @@
  *     so that a mass sheared along a plane with equal normal stresses
  *     mobilises tau = c + sigma_n tan(phi) on it (Coulomb's law, and the
  *     paper's eq 19 measured as the Cross model measures it);
- *   return mapping, non-associated with dilatancy psi = 0 (the plastic flow
- *     keeps the volume, so the pressure is left to the EOS): s is scaled
- *     back radially onto the yield surface;
+ *   return mapping, non-associated: s is scaled back radially onto the
+ *     yield surface;
+ *   dilatancy psi (a material value, default 0: the plastic flow keeps the
+ *     volume): the plastic shear strain of a step dilates the particle by
+ *     tan(psi_m) per unit, psi_m falling to 0 at the critical state (the
+ *     material's dilatancy limit of plastic volumetric strain, evp); the
+ *     dilation enters the EOS as its reference density rho0 exp(-evp), so
+ *     that the pressure follows the elastic volume change alone;
  *   tension cut-off: the mass takes no mean tension, p >= 0 (its density
  *     is held at rho0 or above: a mass that opens cracks, it does not
  *     pull), so the strength is tau_y = c + p tan(phi) >= c, the paper's
@@ -32,6 +37,15 @@
 #include <math.h>
 
 #include "state.h"
+
+/* The reference density of particle i's EOS: its material's rho0, less its
+ * plastic dilation: rho0 exp(-evp) (exactly rho0 while evp is 0, and for
+ * every model but the elasto-plastic one, which has no evp). */
+static inline double sph_rho_ref(const lsph_sim *s, size_t i) {
+  const double r0 = s->mat[s->f.mat[i]].rho0;
+  const double *ev = s->f.evp;
+  return ev && ev[i] != 0.0 ? r0 * exp(-ev[i]) : r0;
+}
 
 /* The Drucker-Prager strength sqrt(J2) at pressure p (p >= 0 after the
  * tension cut-off; below 0 it counts as 0). */
@@ -55,6 +69,32 @@ static inline int sph_ep_return(double s[T_N], double cohesion, double tan_phi, 
   double r = j > 0.0 ? ty / j : 0.0;
   for (int t = 0; t < T_N; t++) s[t] *= r;
   return 1;
+}
+
+/* The plastic flow of one step: the step's elastic trial stress s_trial (s
+ * at its start plus dt times its rate) beyond yield by sqrt(J2) - tau_y
+ * flows by the plastic shear strain
+ *   dgamma = (sqrt(J2) - tau_y) / (G + K tan(psi_m) tan(phi))
+ * (in simple shear sqrt(J2) is the shear stress, so dgamma is the plastic
+ * part of the engineering shear strain; the K term, with dilation only, is
+ * the consistent linearisation: the dilation raises p by K dev, and tau_y
+ * with it), and dilates by dev = tan(psi_m) dgamma, the mobilised angle
+ *   tan(psi_m) = tan(psi) (1 - evp / limit)
+ * falling to 0 at the critical state evp = limit (a dense soil sheared
+ * dilates until it reaches its critical void ratio, then flows at constant
+ * volume: Roscoe, Schofield & Wroth 1958; the linear decay is the simplest
+ * such law, evp approaching the limit exponentially in the plastic shear
+ * strain). Adds dgamma to *gp and dev to *evp. */
+static inline void sph_ep_flow(const double s_trial[T_N], const sph_material_row *m, double p,
+                               double *gp, double *evp) {
+  const double j = sph_ep_sqrt_j2(s_trial), ty = sph_ep_strength(m->cohesion, m->tan_phi, p);
+  if (j <= ty) return;
+  const double tm = m->tan_psi > 0.0 && m->dilatancy_limit > *evp
+                        ? m->tan_psi * (1.0 - *evp / m->dilatancy_limit)
+                        : 0.0;
+  const double dg = (j - ty) / (m->shear_modulus + m->bulk_modulus * tm * m->tan_phi);
+  *gp += dg;
+  *evp += tm * dg;
 }
 
 /* The Jaumann rate of s: 2 G D' + W s - s W, with D' the deviatoric strain

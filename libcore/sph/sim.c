@@ -205,6 +205,8 @@ static int sim_alloc(int dim, double dp, size_t nb, size_t nf, const lsph_materi
     s->mat[q].mu_b = mat->m[q].viscosity;
     s->mat[q].cohesion = mat->m[q].cohesion;
     s->mat[q].tan_phi = tan(mat->m[q].friction_angle_deg * M_PI / 180.0);
+    s->mat[q].tan_psi = plastic ? tan(mat->m[q].dilatancy_angle_deg * M_PI / 180.0) : 0.0;
+    s->mat[q].dilatancy_limit = mat->m[q].dilatancy_limit;
     /* rheology.h: with mu_B = 0 only plain Bingham's tau_y / gdot is not 0;
      * the elasto-plastic stress is never 0 under load */
     if (s->mat[q].mu_b > 0 || plastic ||
@@ -275,6 +277,7 @@ static int sound_speed(lsph_sim *s, const lsph_boundary *bin, const lsph_fluid *
     /* the damping viscosity: Morris's form with nu_d = a h c0 / 8, the
      * shear viscosity Monaghan's artificial viscosity of alpha = a has */
     s->mat[q].mu_damping = plastic ? c->ep_damping * s->mat[q].rho0 * s->k.h * s->c0 / 8.0 : 0.0;
+    s->mat[q].bulk_modulus = plastic ? K : 0.0;
   }
   return LSPH_OK;
 }
@@ -459,8 +462,7 @@ int lsph_sim_fluid(const lsph_sim *s, int which, lsph_fluid *out) {
     out->vy[o] = old ? f->vy0[i] : f->vy[i];
     out->vz[o] = old ? f->vz0[i] : f->vz[i];
     out->rho[o] = old ? f->rho_0[i] : f->rho[i];
-    double rho0 = s->mat[f->mat[i]].rho0;
-    out->p[o] = sph_eos_pressure(out->rho[o], rho0, s->c0);
+    out->p[o] = sph_eos_pressure(out->rho[o], sph_rho_ref(s, i), s->c0);
     out->m[o] = f->m[i];
     out->material[o] = f->mat[i];
   }
@@ -468,6 +470,18 @@ int lsph_sim_fluid(const lsph_sim *s, int which, lsph_fluid *out) {
 }
 
 int lsph_sim_is_plastic(const lsph_sim *s) { return s->plastic; }
+
+int lsph_sim_plastic_strain(const lsph_sim *s, double *shear, double *volume, lsph_error *e) {
+  if (!s->plastic)
+    return lsph_fail(e, LSPH_EUSAGE, "plastic strain: the run is not elasto-plastic");
+  const sph_fluid_state *f = &s->f;
+  for (size_t i = 0; i < f->n; i++) {
+    const size_t o = (size_t)f->id[i];
+    if (shear) shear[o] = f->gp[i];
+    if (volume) volume[o] = f->evp[i];
+  }
+  return LSPH_OK;
+}
 
 int lsph_sim_plastic_state(const lsph_sim *s, int which, double *stress, double *yield,
                            lsph_error *e) {
@@ -487,7 +501,7 @@ int lsph_sim_plastic_state(const lsph_sim *s, int which, double *stress, double 
       const sph_material_row *m = &s->mat[f->mat[i]];
       const double rho = old ? f->rho_0[i] : f->rho[i];
       const double ty = sph_ep_strength(m->cohesion, m->tan_phi,
-                                        sph_eos_pressure(rho, m->rho0, s->c0));
+                                        sph_eos_pressure(rho, sph_rho_ref(s, i), s->c0));
       const double j = sph_ep_sqrt_j2(sg);
       yield[o] = ty > 0 ? j / ty : (j > 0 ? 1.0 : 0.0);
     }
@@ -575,7 +589,7 @@ double lsph_sim_probe_pressure(const lsph_sim *s, double x, double y, double z, 
   for (size_t i = 0; i < f->n; i++) {
     double dx = f->x[i] - x, dy = f->y[i] - y, dz = f->z[i] - z;
     if (dx * dx + dy * dy + dz * dz <= r * r) {
-      sum += sph_eos_pressure(f->rho[i], s->mat[f->mat[i]].rho0, s->c0);
+      sum += sph_eos_pressure(f->rho[i], sph_rho_ref(s, i), s->c0);
       n++;
     }
   }

@@ -69,7 +69,8 @@ static int note_group(run_ctx *r, const char *g, double t) {
 }
 
 /* The elasto-plastic model's stress beside a state (docs/file-format.md):
- * GROUP/deviatoric_stress (n x 6, Tensor6 order) and GROUP/yield_ratio. */
+ * GROUP/deviatoric_stress (n x 6, Tensor6 order), GROUP/yield_ratio, and the
+ * plastic strains GROUP/plastic_shear_strain and plastic_volume_strain. */
 static int write_stress(run_ctx *r, const char *group, int which, size_t n, lsph_error *e) {
   double *st = malloc((n ? n : 1) * T_N * sizeof *st), *y = malloc((n ? n : 1) * sizeof *y);
   int rc = !st || !y ? lsph_fail(e, LSPH_ENOMEM, "run: out of memory")
@@ -86,6 +87,17 @@ static int write_stress(run_ctx *r, const char *group, int which, size_t n, lsph
     rc = lsph_file_write_array(r->f, p, LSPH_F64, 1, d1, y, "1",
                                "sqrt(J2) / (c + p tan(phi)): 1 on the yield surface, below it "
                                "elastic", e);
+  /* the plastic strains (st reused: n x 2 fits in n x 6) */
+  if (!rc) rc = lsph_sim_plastic_strain(r->s, st, st + n, e);
+  snprintf(p, sizeof p, "%s/plastic_shear_strain", group);
+  if (!rc)
+    rc = lsph_file_write_array(r->f, p, LSPH_F64, 1, d1, st, "1",
+                               "accumulated plastic shear strain (as of the last step's end)", e);
+  snprintf(p, sizeof p, "%s/plastic_volume_strain", group);
+  if (!rc)
+    rc = lsph_file_write_array(r->f, p, LSPH_F64, 1, d1, st + n, "1",
+                               "plastic volumetric strain, dilation positive (as of the last "
+                               "step's end)", e);
   free(st), free(y);
   return rc;
 }

@@ -23,6 +23,9 @@ typedef struct sph_material_row {
    * friction boundary's angle (also the terrain hold's, terrain_hold.c) */
   double shear_modulus, tan_phi_basal;
   double mu_damping;  /* Pa s, the damping viscosity (plasticity.h) */
+  /* its dilation (plasticity.h): tan psi, the plastic volumetric strain of
+   * the critical state, and the bulk modulus rho0 c0^2, Pa */
+  double tan_psi, dilatancy_limit, bulk_modulus;
 } sph_material_row;
 
 /* The fluid, one array per field of fluid_fields.h (the working order:

@@ -6,13 +6,14 @@
 
 #include "eos.h"
 #include "state.h"
+#include "plasticity.h"
 
 double sph_time_step(lsph_sim *s, int *limit) {
   const sph_fluid_state *f = &s->f;
   double cmax = 0, v2max = 0, numax = 0, a2max = 0;
 #pragma omp parallel for schedule(static) reduction(max : cmax, v2max, numax, a2max)
   for (size_t i = 0; i < f->n; i++) {
-    double c = sph_eos_sound(f->rho[i], s->mat[f->mat[i]].rho0, s->c0);
+    double c = sph_eos_sound(f->rho[i], sph_rho_ref(s, i), s->c0);
     /* the elasto-plastic model: the P-wave speed (plasticity.h) */
     if (s->plastic) c = sqrt(c * c + 4.0 * s->mat[f->mat[i]].shear_modulus / (3.0 * f->rho[i]));
     if (c > cmax) cmax = c;

@@ -171,6 +171,13 @@ static void fluid_grid(FILE *fp, lsph_file *f, const char *base, size_t n, const
     attribute(fp, "deviatoric_stress", "Tensor6", n, 6, "Float", 8, base, g, "deviatoric_stress");
     attribute(fp, "yield_ratio", "Scalar", n, 1, "Float", 8, base, g, "yield_ratio");
   }
+  snprintf(p, sizeof p, "%s/plastic_shear_strain", g);
+  if (lsph_file_has(f, p)) { /* written since the dilatancy angle */
+    attribute(fp, "plastic_shear_strain", "Scalar", n, 1, "Float", 8, base, g,
+              "plastic_shear_strain");
+    attribute(fp, "plastic_volume_strain", "Scalar", n, 1, "Float", 8, base, g,
+              "plastic_volume_strain");
+  }
   fprintf(fp, "    </Grid>\n");
 }
 

@@ -30,8 +30,8 @@ static void fill(lsph_boundary *b, lsph_fluid *fl, lsph_materials *mt) {
     fl->m[i] = 268.75;
     fl->material[i] = (int32_t)(i % 2);
   }
-  lsph_material a = {"shuicheng", 2150, 255, 30e3, 30};
-  lsph_material c = {"sand", 1379, 1, 0, 40};
+  lsph_material a = {"shuicheng", 2150, 255, 30e3, 30, 0, 0.05};
+  lsph_material c = {"sand", 1379, 1, 0, 40, 0, 0.05};
   memset(mt, 0, sizeof *mt);
   lsph_materials_add(mt, &a);
   lsph_materials_add(mt, &c);

@@ -78,7 +78,7 @@ int main(void) {
   expect_refusal("noeq.toml", "density 2000\n", "key = value");
 
   /* validation of values given directly */
-  lsph_material d = {"direct", 2000, 10, 0, 89.9};
+  lsph_material d = {"direct", 2000, 10, 0, 89.9, 0, 0.05};
   CHECK(lsph_material_validate(&d, "options", &e) == 0, "89.9 degrees is valid");
   d.friction_angle_deg = 90;
   CHECK(lsph_material_validate(&d, "options", &e) != 0, "90 degrees is refused");
@@ -118,11 +118,11 @@ int main(void) {
     }
   }
   /* below lo: refused with the range, as the table writes it */
-  d = (lsph_material){"direct", 0.5, 10, 0, 30};
+  d = (lsph_material){"direct", 0.5, 10, 0, 30, 0, 0.05};
   CHECK(lsph_material_validate(&d, "options", &e) == LSPH_EDATA &&
             !strcmp(e.msg, "options: density 0.5 kg/m^3 is not in [1, 100000]"),
         "density 0.5: '%s'", e.msg);
-  d = (lsph_material){"direct", 2000, 10, 0, 30};
+  d = (lsph_material){"direct", 2000, 10, 0, 30, 0, 0.05};
   lsph_material same = d;
   CHECK(lsph_material_equal(&d, &same), "equal");
   for (size_t k = 0; k < LSPH_MATERIAL_NVALUES; k++) {
@@ -133,7 +133,7 @@ int main(void) {
 
   /* interning: equal materials share a row */
   lsph_materials t = {0, NULL};
-  lsph_material a = {"a", 2000, 10, 0, 30}, b = {"b", 2000, 10, 0, 30};
+  lsph_material a = {"a", 2000, 10, 0, 30, 0, 0.05}, b = {"b", 2000, 10, 0, 30, 0, 0.05};
   CHECK(lsph_materials_intern(&t, &a) == 0 && lsph_materials_intern(&t, &b) == 1 &&
             lsph_materials_intern(&t, &a) == 0 && t.n == 2,
         "intern");

@@ -89,7 +89,7 @@ static lsph_file *make_boundary(terrain_fn f, int n, double cell, double dp) {
   return file;
 }
 
-static const lsph_material granular = {"granular", 2000, 50, 1000, 30};
+static const lsph_material granular = {"granular", 2000, 50, 1000, 30, 0, 0.05};
 
 static lsph_seed_options options_for(const lsph_source *s) {
   lsph_seed_options o;

@@ -21,7 +21,7 @@ static void run(int dim, int rheology, int kernel, int viscous_form, double grav
   lsph_error e = {0};
   lsph_fluid f = {0};
   lsph_materials mat = {0};
-  lsph_material m = {"mud", rho0, 2.0, 50.0, 25.0};
+  lsph_material m = {"mud", rho0, 2.0, 50.0, 25.0, 0, 0.05};
   lsph_materials_add(&mat, &m);
   double lo[3] = {0, 0, 0}, size[3] = {0.6, 0.4, 0.5};
   lsph_box_fluid(&f, dim, dp, lo, size, 0, rho0, 0.0, 0, &e);

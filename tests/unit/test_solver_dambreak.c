@@ -70,7 +70,7 @@ int main(void) {
   lsph_boundary b = {0};
   lsph_fluid f = {0};
   lsph_materials mat = {0};
-  lsph_material water = {"water", 1000, 1e-3, 0, 0};
+  lsph_material water = {"water", 1000, 1e-3, 0, 0, 0, 0.05};
   lsph_materials_add(&mat, &water);
   double size[3] = {4 * a, 0, 0}, lo[3] = {0, 0, 0}, fs[3] = {a, 0, 2 * a};
   lsph_box_tank(&b, 2, dp, size, 2.6 * a, 3, LSPH_BND_WALL, 1, &e);

@@ -23,7 +23,7 @@ static int provoke(spoil_fn spoil, int steps, lsph_error *e, int *good_finite, l
   lsph_boundary b = {0};
   lsph_fluid f = {0};
   lsph_materials mat = {0};
-  lsph_material water = {"water", 1000, 1e-3, 0, 0};
+  lsph_material water = {"water", 1000, 1e-3, 0, 0, 0, 0.05};
   double size[3] = {4 * a, 0, 0}, lo[3] = {0, 0, 0}, fs[3] = {a, 0, 2 * a};
   lsph_box_tank(&b, 2, dp, size, 2.6 * a, 3, LSPH_BND_WALL, 1, e);
   lsph_box_fluid(&f, 2, dp, lo, fs, 0, 1000, g, 0, e);
@@ -77,7 +77,7 @@ static void outside(lsph_fluid *f, lsph_materials *m, lsph_solver_controls *c) {
 }
 static void stiff(lsph_fluid *f, lsph_materials *m, lsph_solver_controls *c) {
   (void)f, (void)c;
-  lsph_material tar = {"stiff", 1000, 1e9, 0, 0};
+  lsph_material tar = {"stiff", 1000, 1e9, 0, 0, 0, 0.05};
   lsph_materials_add(m, &tar);
 }
 static void unstable(lsph_fluid *f, lsph_materials *m, lsph_solver_controls *c) {

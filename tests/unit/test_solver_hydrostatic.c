@@ -14,7 +14,7 @@ int main(void) {
   lsph_boundary b = {0};
   lsph_fluid f = {0};
   lsph_materials mat = {0};
-  lsph_material water = {"water", rho0, 0.0, 0.0, 0.0};
+  lsph_material water = {"water", rho0, 0.0, 0.0, 0.0, 0, 0.05};
   lsph_materials_add(&mat, &water);
   double size[3] = {W, 0, 0}, lo[3] = {0, 0, 0}, fsize[3] = {W, 0, H};
   CHECK(lsph_box_tank(&b, 2, dp, size, 1.3 * H, 3, LSPH_BND_WALL, 1, &e) == 0, "%s", e.msg);

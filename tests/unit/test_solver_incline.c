@@ -56,7 +56,7 @@ static void run(int rheology, double phi, int free_slip, double *disp, double *s
   lsph_boundary b = {0};
   lsph_fluid f = {0};
   lsph_materials mat = {0};
-  lsph_material m = {"soil", rho0, mu_b, cohesion, phi};
+  lsph_material m = {"soil", rho0, mu_b, cohesion, phi, 0, 0.05};
   lsph_materials_add(&mat, &m);
   lsph_box_plate(&b, 3, dp, 5 * L, W + 10 * dp, 3, theta, LSPH_BND_TERRAIN, 1, &e);
   double lo[3] = {L, 5 * dp, 0}, fs[3] = {L, W, H};

@@ -76,7 +76,7 @@ int main(void) {
   src.kind = LSPH_SOURCE_RASTER;
   src.path = tif;
   src.thickness = NAN;
-  lsph_material mud = {"mud", 1500, 2.0, 0, 0};
+  lsph_material mud = {"mud", 1500, 2.0, 0, 0, 0, 0.05};
   lsph_seed_options so;
   memset(&so, 0, sizeof so);
   so.nsources = 1;

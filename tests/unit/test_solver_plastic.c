@@ -45,7 +45,7 @@ static lsph_sim *make(const scene *sc) {
   lsph_boundary b = {0};
   lsph_fluid f = {0};
   lsph_materials mat = {0};
-  lsph_material m = {"soil", rho0, 0.1, sc->cohesion, sc->phi};
+  lsph_material m = {"soil", rho0, 0.1, sc->cohesion, sc->phi, 0, 0.05};
   lsph_materials_add(&mat, &m);
   double dp = sc->dp, W = sc->dim == 3 ? sc->W : 0;
   lsph_box_plate(&b, sc->dim, dp, 3.5 * sc->L, sc->dim == 3 ? W + 10 * dp : 0, 3, sc->theta,

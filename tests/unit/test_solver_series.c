@@ -31,7 +31,7 @@ static int write_scene(const char *path, double mu) {
   lsph_boundary b = {0};
   lsph_fluid f = {0};
   lsph_materials mat = {0};
-  lsph_material w = {"viscous water", 1000, mu, 0, 0};
+  lsph_material w = {"viscous water", 1000, mu, 0, 0, 0, 0.05};
   lsph_materials_add(&mat, &w);
   double size[3] = {3 * a, 0, 0}, lo[3] = {0, 0, 0}, fs[3] = {a, 0, 2 * a};
   int rc = lsph_box_tank(&b, 2, dp, size, 2.6 * a, 3, LSPH_BND_WALL, 1, &e);

@@ -26,7 +26,7 @@ static void dam_break(scene *sc) {
   const double a = 0.2, dp = a / 20;
   sc->dim = 2;
   sc->dp = dp;
-  lsph_material water = {"water", 1000, 1e-3, 0, 0};
+  lsph_material water = {"water", 1000, 1e-3, 0, 0, 0, 0.05};
   lsph_materials_add(&sc->mat, &water);
   double size[3] = {4 * a, 0, 0}, lo[3] = {0, 0, 0}, fs[3] = {a, 0, 2 * a};
   CHECK(lsph_box_tank(&sc->b, 2, dp, size, 2.6 * a, 3, LSPH_BND_WALL, 1, &e) == 0, "%s", e.msg);
@@ -41,7 +41,7 @@ static void block(scene *sc) {
   const double dp = 0.05;
   sc->dim = 3;
   sc->dp = dp;
-  lsph_material soil = {"soil", 2000, 5, 500, 20};
+  lsph_material soil = {"soil", 2000, 5, 500, 20, 0, 0.05};
   lsph_materials_add(&sc->mat, &soil);
   CHECK(lsph_box_plate(&sc->b, 3, dp, 1.0, 0.5, 3, 30, LSPH_BND_TERRAIN, 1, &e) == 0, "%s",
         e.msg);

@@ -38,7 +38,11 @@
  * solid); Bingham viscosity up to 1e9 Pa s (a stiff clay paste is about
  * 1e4; the Cross model's mu0 is 1000 times mu_B, and a larger mu_B only
  * drives the time step to nothing); cohesion up to 1e8 Pa (intact rock);
- * the friction angle below 90 degrees (tan phi finite). Adding a value is
+ * the friction angle below 90 degrees (tan phi finite); the dilatancy angle
+ * likewise, and at most phi (source/material.c: dilatancy beyond friction
+ * does work the friction does not dissipate); the dilatancy limit a
+ * volumetric strain (a dense sand's dilation to its critical state is a
+ * few percent: 0.05 by default, docs/solver.md). Adding a value is
  * one row here plus its use in the physics (docs/architecture.md, "Add a
  * material value"). */
 #ifndef LSPH_MATERIAL_VALUES_H
@@ -53,7 +57,14 @@
   X(cohesion, "cohesion", "cohesion", "PA", 0.0, 0.0, 1e8, CC, "Pa", REQUIRED, "Pa",               \
     "cohesion c", "cohesion c, in %R")                                                             \
   X(friction_angle_deg, "friction_angle", "friction-angle", "DEG", 0.0, 0.0, 90.0, CO, "degrees",  \
-    REQUIRED, "degree", "internal friction angle phi", "friction angle phi, in %R")
+    REQUIRED, "degree", "internal friction angle phi", "friction angle phi, in %R")                \
+  X(dilatancy_angle_deg, "dilatancy_angle", "dilatancy-angle", "DEG", 0.0, 0.0, 90.0, CO,           \
+    "degrees", OPTIONAL, "degree",                                                                 \
+    "dilatancy angle psi of the elasto-plastic model, at most phi (0: no plastic volume change)",  \
+    "dilatancy angle psi <= phi (default 0), in %R")                                              \
+  X(dilatancy_limit, "dilatancy_limit", "dilatancy-limit", "EV", 0.05, 0.0, 1.0, CC, "", OPTIONAL, \
+    "1", "plastic volumetric strain at the critical state, where the dilation stops",              \
+    "critical-state dilation (default 0.05), in %R")
 /* clang-format on */
 
 enum lsph_mv_bounds { LSPH_MV_CC, LSPH_MV_CO };

@@ -106,6 +106,11 @@ int lsph_sim_fluid(const lsph_sim *s, int which, lsph_fluid *out);
 int lsph_sim_is_plastic(const lsph_sim *s);
 int lsph_sim_plastic_state(const lsph_sim *s, int which, double *stress, double *yield,
                            lsph_error *e);
+/* The elasto-plastic model's accumulated plastic strains, in the same order:
+ * shear[i] the plastic shear strain, volume[i] the plastic volumetric strain
+ * (dilation positive; 0 with the dilatancy angle 0), as of the end of the
+ * last step (for the last good state too). Either pointer may be NULL. */
+int lsph_sim_plastic_strain(const lsph_sim *s, double *shear, double *volume, lsph_error *e);
 
 typedef struct lsph_sim_stats {
   double time, dt;         /* current time; the step about to be taken (or last) */
