@@ -184,6 +184,54 @@ int plot_write_rings(const lsph_polygons *pl, double ox, double oy, const char *
   return plot_close_table(out, *tmp, e);
 }
 
+plot_window plot_map_window(const lsph_grid *g, const double b[4]) {
+  plot_window w = {0, g->nx - 1, 0, g->ny - 1};
+  if (!(b[0] <= b[1] && b[2] <= b[3])) return w;
+  double mx = (b[1] - b[0]) / 6.0, my = (b[3] - b[2]) / 6.0;
+  double m = mx > my ? mx : my;
+  if (m < 3.0 * g->gt[1]) m = 3.0 * g->gt[1];
+  double c0 = floor((b[0] - m - g->gt[0]) / g->gt[1]);
+  double c1 = floor((b[1] + m - g->gt[0]) / g->gt[1]);
+  double r0 = floor((b[3] + m - g->gt[3]) / g->gt[5]);
+  double r1 = floor((b[2] - m - g->gt[3]) / g->gt[5]);
+  w.c0 = c0 > 0 ? (int)c0 : 0;
+  w.c1 = c1 < g->nx - 1 ? (int)c1 : g->nx - 1;
+  w.r0 = r0 > 0 ? (int)r0 : 0;
+  w.r1 = r1 < g->ny - 1 ? (int)r1 : g->ny - 1;
+  if (w.c0 > w.c1 || w.r0 > w.r1) w = (plot_window){0, g->nx - 1, 0, g->ny - 1};
+  return w;
+}
+
+int plot_write_map(const lsph_grid *g, const double *shade, const plot_window *w,
+                   double (*value)(const void *ctx, int col, int row), const void *ctx,
+                   const char *what, const char *dir, const char *name, post_products *p,
+                   const char **tmp, lsph_error *e) {
+  int nx = w->c1 - w->c0 + 1, ny = w->r1 - w->r0 + 1;
+  int big = nx > ny ? nx : ny;
+  int k = big > 500 ? (big + 499) / 500 : 1;
+  FILE *out;
+  int st = plot_open_table(dir, name, p, tmp, &out, e);
+  if (st) return st;
+  fprintf(out, "# x\ty\thillshade\t%s\n", what);
+  for (int r = w->r0; r + k <= w->r1 + 1 || r == w->r0; r += k) {
+    for (int c = w->c0; c + k <= w->c1 + 1 || c == w->c0; c += k) {
+      double vmax = 0.0;
+      for (int rr = r; rr < r + k && rr <= w->r1; rr++)
+        for (int cc = c; cc < c + k && cc <= w->c1; cc++) {
+          double v = value(ctx, cc, rr);
+          if (v > vmax) vmax = v;
+        }
+      double x = g->gt[0] + (c + 0.5 * k) * g->gt[1];
+      double y = g->gt[3] + (r + 0.5 * k) * g->gt[5];
+      double s = shade[(size_t)(r + k / 2 <= w->r1 ? r + k / 2 : r) * g->nx +
+                       (c + k / 2 <= w->c1 ? c + k / 2 : c)];
+      fprintf(out, "%.10g\t%.10g\t%.4g\t%.6g\n", x, y, s, vmax > 0.0 ? vmax : NAN);
+    }
+    fputc('\n', out);
+  }
+  return plot_close_table(out, *tmp, e);
+}
+
 /* A round length for the scale bar, about a fifth of the map's width. */
 static double scale_length(double width) {
   double x = width / 5.0;

@@ -46,6 +46,27 @@ int plot_write_rings(const lsph_polygons *pl, double ox, double oy, const char *
                      const char *dir, const char *name, post_products *p, const char **tmp,
                      lsph_error *e);
 
+/* A map's window in a grid's cells (inclusive). */
+typedef struct plot_window {
+  int c0, c1, r0, r1;
+} plot_window;
+
+/* The window of grid g around the box b = {xmin, xmax, ymin, ymax} (CRS
+ * coordinates), with a margin of a sixth of its larger side (at least 3
+ * cells), clipped to the grid; an empty box, or one off the grid: the whole
+ * grid. */
+plot_window plot_map_window(const lsph_grid *g, const double b[4]);
+
+/* A map's table dir/name: x, y, hillshade, value over the window's cells,
+ * k x k of them a row when a side passes 500 cells (the largest value of
+ * the block, the hillshade of its middle cell; a value of 0 or less is
+ * written NaN, drawn empty), a blank line after each grid row. value(ctx,
+ * col, row) is a grid cell's value; what names the value's column. */
+int plot_write_map(const lsph_grid *g, const double *shade, const plot_window *w,
+                   double (*value)(const void *ctx, int col, int row), const void *ctx,
+                   const char *what, const char *dir, const char *name, post_products *p,
+                   const char **tmp, lsph_error *e);
+
 /* The hillshade of a grid (GDAL's Horn method, sun from the NW at 45
  * degrees), 0..255, NaN where there is no terrain; malloc'd, NULL with e set
  * on failure. */

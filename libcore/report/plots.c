@@ -40,13 +40,8 @@ int post_write_series_table(const post_run *run, const char *path, post_products
   return plot_close_table(out, *tmp, e);
 }
 
-/* The map's window in cells: every particle of the initial mass and of the
- * state, with a margin of a sixth of its size (at least 3 cells), clipped to
- * the grid. */
-typedef struct window {
-  int c0, c1, r0, r1; /* inclusive */
-} window;
-
+/* The map's window: every particle of the initial mass and of the state
+ * (plot_map_window's margin). */
 static void bbox_add(const lsph_fluid *f, double ox, double oy, double *b) {
   for (size_t i = 0; i < f->n; i++) {
     double x = f->x[i] + ox, y = f->y[i] + oy;
@@ -57,58 +52,17 @@ static void bbox_add(const lsph_fluid *f, double ox, double oy, double *b) {
   }
 }
 
-static window map_window(const post_run *run) {
-  const lsph_grid *g = &run->grid;
-  window w = {0, g->nx - 1, 0, g->ny - 1};
+static plot_window map_window(const post_run *run) {
   double b[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY};
   bbox_add(&run->initial, run->meta.origin[0], run->meta.origin[1], b);
   bbox_add(&run->state, run->meta.origin[0], run->meta.origin[1], b);
-  if (!(b[0] <= b[1] && b[2] <= b[3])) return w;
-  double mx = (b[1] - b[0]) / 6.0, my = (b[3] - b[2]) / 6.0;
-  double m = mx > my ? mx : my;
-  if (m < 3.0 * g->gt[1]) m = 3.0 * g->gt[1];
-  double c0 = floor((b[0] - m - g->gt[0]) / g->gt[1]);
-  double c1 = floor((b[1] + m - g->gt[0]) / g->gt[1]);
-  double r0 = floor((b[3] + m - g->gt[3]) / g->gt[5]);
-  double r1 = floor((b[2] - m - g->gt[3]) / g->gt[5]);
-  w.c0 = c0 > 0 ? (int)c0 : 0;
-  w.c1 = c1 < g->nx - 1 ? (int)c1 : g->nx - 1;
-  w.r0 = r0 > 0 ? (int)r0 : 0;
-  w.r1 = r1 < g->ny - 1 ? (int)r1 : g->ny - 1;
-  if (w.c0 > w.c1 || w.r0 > w.r1) w = (window){0, g->nx - 1, 0, g->ny - 1};
-  return w;
+  return plot_map_window(&run->grid, b);
 }
 
-/* The map (hillshade and thickness) over the window, at most ~500 cells a
- * side, a blank line after each row. */
-static int write_map(const post_run *run, const post_deposit *d, const window *w,
-                     const double *shade, const char *dir, post_products *p,
-                     const char **tmp, lsph_error *e) {
-  const lsph_grid *g = &run->grid;
-  int nx = w->c1 - w->c0 + 1, ny = w->r1 - w->r0 + 1;
-  int big = nx > ny ? nx : ny;
-  int k = big > 500 ? (big + 499) / 500 : 1;
-  FILE *out;
-  int st = plot_open_table(dir, "deposit_map.tsv", p, tmp, &out, e);
-  if (st) return st;
-  fprintf(out, "# x\ty\thillshade\tthickness_m (NaN: none)\n");
-  for (int r = w->r0; r + k <= w->r1 + 1 || r == w->r0; r += k) {
-    for (int c = w->c0; c + k <= w->c1 + 1 || c == w->c0; c += k) {
-      double tmax = 0.0;
-      for (int rr = r; rr < r + k && rr <= w->r1; rr++)
-        for (int cc = c; cc < c + k && cc <= w->c1; cc++) {
-          double t = d->thickness.z[(size_t)rr * g->nx + cc];
-          if (t > tmax) tmax = t;
-        }
-      double x = g->gt[0] + (c + 0.5 * k) * g->gt[1];
-      double y = g->gt[3] + (r + 0.5 * k) * g->gt[5];
-      double s = shade[(size_t)(r + k / 2 <= w->r1 ? r + k / 2 : r) * g->nx +
-                       (c + k / 2 <= w->c1 ? c + k / 2 : c)];
-      fprintf(out, "%.10g\t%.10g\t%.4g\t%.6g\n", x, y, s, tmax > 0.0 ? tmax : NAN);
-    }
-    fputc('\n', out);
-  }
-  return plot_close_table(out, *tmp, e);
+/* The deposit's thickness at a grid cell (plot_write_map's value). */
+static double thickness_at(const void *ctx, int col, int row) {
+  const lsph_grid *t = ctx;
+  return t->z[(size_t)row * t->nx + col];
 }
 
 /* 3D: the deposit over a hillshade, the deposit outline and the release's
@@ -119,11 +73,12 @@ static int deposit_map(const post_run *run, const post_deposit *d, const post_ou
                        void *ctx, post_products *p, lsph_error *e) {
   const lsph_grid *g = &run->grid;
   const double ox = run->meta.origin[0], oy = run->meta.origin[1];
-  window w = map_window(run);
+  plot_window w = map_window(run);
   double *shade = plot_hillshade(g, e);
   if (!shade) return e ? e->code : LSPH_EDATA;
   const char *t_map, *t_outline, *t_release;
-  int st = write_map(run, d, &w, shade, dir, p, &t_map, e);
+  int st = plot_write_map(g, shade, &w, thickness_at, &d->thickness, "thickness_m (NaN: none)",
+                          dir, "deposit_map.tsv", p, &t_map, e);
   free(shade);
   if (st) return st;
   if ((st = plot_write_rings(&o->polygons, ox, oy, "deposit outline", dir, "outline.tsv", p,

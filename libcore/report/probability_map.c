@@ -9,13 +9,9 @@
 #include "picture.h"
 
 /* The window in terrain cells: every cell of p above 0 and the releases'
- * bounds, a sixth of the larger side (at least 3 cells) around them, within
- * the terrain. No such cell and no release: the whole of p. */
-typedef struct window {
-  int c0, c1, r0, r1; /* inclusive */
-} window;
-
-static window map_window(const lsph_grid *t, const lsph_grid *p, const lsph_polygons *rel) {
+ * bounds (plot_map_window's margin); no such cell and no release: the
+ * whole of p. */
+static plot_window map_window(const lsph_grid *t, const lsph_grid *p, const lsph_polygons *rel) {
   double b[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY}; /* xmin xmax ymin ymax */
   for (int r = 0; r < p->ny; r++)
     for (int c = 0; c < p->nx; c++) {
@@ -41,68 +37,34 @@ static window map_window(const lsph_grid *t, const lsph_grid *p, const lsph_poly
     b[2] = p->gt[3] + p->ny * p->gt[5];
     b[3] = p->gt[3];
   }
-  double mx = (b[1] - b[0]) / 6.0, my = (b[3] - b[2]) / 6.0;
-  double m = mx > my ? mx : my;
-  if (m < 3.0 * t->gt[1]) m = 3.0 * t->gt[1];
-  double c0 = floor((b[0] - m - t->gt[0]) / t->gt[1]);
-  double c1 = floor((b[1] + m - t->gt[0]) / t->gt[1]);
-  double r0 = floor((b[3] + m - t->gt[3]) / t->gt[5]);
-  double r1 = floor((b[2] - m - t->gt[3]) / t->gt[5]);
-  window w = {c0 > 0 ? (int)c0 : 0, c1 < t->nx - 1 ? (int)c1 : t->nx - 1,
-              r0 > 0 ? (int)r0 : 0, r1 < t->ny - 1 ? (int)r1 : t->ny - 1};
-  if (w.c0 > w.c1 || w.r0 > w.r1) w = (window){0, t->nx - 1, 0, t->ny - 1};
-  return w;
+  return plot_map_window(t, b);
 }
 
-/* p's value at CRS point (x, y): NaN off its grid. */
-static double value_at(const lsph_grid *p, double x, double y) {
+/* The probability at terrain cell (col, row): p's cell under its centre,
+ * NaN off p (plot_write_map's value). */
+typedef struct on_terrain {
+  const lsph_grid *t, *p;
+} on_terrain;
+
+static double probability_at(const void *ctx, int col, int row) {
+  const on_terrain *o = ctx;
+  const lsph_grid *p = o->p;
+  double x = o->t->gt[0] + (col + 0.5) * o->t->gt[1];
+  double y = o->t->gt[3] + (row + 0.5) * o->t->gt[5];
   double c = floor((x - p->gt[0]) / p->gt[1]), r = floor((y - p->gt[3]) / p->gt[5]);
   if (!(c >= 0 && c < p->nx && r >= 0 && r < p->ny)) return NAN;
   return lsph_grid_at(p, (int)c, (int)r);
 }
 
-/* NAME_map.tsv: the window's terrain cells, k x k of them a row of the
- * table when a side passes 500 cells (the largest probability of its
- * cells' centres, the hillshade of its middle cell), a blank line after
- * each row. A probability of 0 (no member reached) is written NaN: the
- * hillshade shows through. */
-static int write_map(const lsph_grid *t, const double *shade, const lsph_grid *p,
-                     const window *w, const char *dir, const char *name, post_products *pp,
-                     const char **tmp, lsph_error *e) {
-  int nx = w->c1 - w->c0 + 1, ny = w->r1 - w->r0 + 1;
-  int big = nx > ny ? nx : ny;
-  int k = big > 500 ? (big + 499) / 500 : 1;
-  FILE *out;
-  int st = plot_open_table(dir, name, pp, tmp, &out, e);
-  if (st) return st;
-  fprintf(out, "# x\ty\thillshade\tprobability (NaN: no member reached)\n");
-  for (int r = w->r0; r + k <= w->r1 + 1 || r == w->r0; r += k) {
-    for (int c = w->c0; c + k <= w->c1 + 1 || c == w->c0; c += k) {
-      double pmax = 0.0;
-      for (int rr = r; rr < r + k && rr <= w->r1; rr++)
-        for (int cc = c; cc < c + k && cc <= w->c1; cc++) {
-          double v = value_at(p, t->gt[0] + (cc + 0.5) * t->gt[1],
-                              t->gt[3] + (rr + 0.5) * t->gt[5]);
-          if (v > pmax) pmax = v;
-        }
-      double x = t->gt[0] + (c + 0.5 * k) * t->gt[1];
-      double y = t->gt[3] + (r + 0.5 * k) * t->gt[5];
-      double s = shade[(size_t)(r + k / 2 <= w->r1 ? r + k / 2 : r) * t->nx +
-                       (c + k / 2 <= w->c1 ? c + k / 2 : c)];
-      fprintf(out, "%.10g\t%.10g\t%.4g\t%.6g\n", x, y, s, pmax > 0.0 ? pmax : NAN);
-    }
-    fputc('\n', out);
-  }
-  return plot_close_table(out, *tmp, e);
-}
-
 static int draw_one(const lsph_probability_map *m, const lsph_grid *t, const double *shade,
-                    const window *w, const char *t_release, int has_release, const char *dir,
+                    const plot_window *w, const char *t_release, int has_release, const char *dir,
                     lsph_plot_fn plot, void *ctx, post_products *pp, lsph_error *e) {
   char table[160];
   snprintf(table, sizeof table, "%s_map.tsv", m->name);
   const char *t_map;
-  int st = write_map(t, shade, m->probability, w, dir, table, pp, &t_map, e);
+  on_terrain o = {t, m->probability};
+  int st = plot_write_map(t, shade, w, probability_at, &o, "probability (NaN: no member reached)",
+                          dir, table, pp, &t_map, e);
   if (st) return st;
   plot_vars v = {0};
   plot_var_table(&v, "map", table, t_map);
@@ -137,7 +99,7 @@ int lsph_probability_maps_draw(const lsph_probability_map *maps, size_t n,
   post_products pp = {0};
   double *shade = plot_hillshade(terrain, e);
   if (!shade) return e ? e->code : LSPH_EDATA;
-  window w = map_window(terrain, maps[0].probability, release);
+  plot_window w = map_window(terrain, maps[0].probability, release);
   const char *t_release;
   lsph_polygons none = {0};
   int st = plot_write_rings(release ? release : &none, 0.0, 0.0, "release area", dir,
