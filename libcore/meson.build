@@ -3,6 +3,7 @@
 # wings depend only on the ones listed before them.
 lsph_inc = include_directories('include')
 lsph_sources = files('status.c', 'checked.c', 'log.c', 'particles.c', 'grid.c', 'version.c', 'text.c',
+  'cli.c',
   'keyvalue.c')
 lsph_cpp_sources = []
 

@@ -37,6 +37,8 @@ unit_tests = {
   'accuracy': 'unit/test_accuracy.c',
   'run_options': 'unit/test_run_options.c',
   'seed_cli': 'unit/test_seed_cli.c',
+  'dem2bnd_cli': 'unit/test_dem2bnd_cli.c',
+  'post_cli': 'unit/test_post_cli.c',
   'ensemble_lhs': 'unit/test_ensemble_lhs.c',
 }
 foreach name, src : unit_tests

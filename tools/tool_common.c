@@ -1,8 +1,6 @@
 #include "tool_common.h"
 
-#include <errno.h>
 #include <getopt.h>
-#include <math.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -10,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "lsph/cli.h"
 #include "lsph/version.h"
 
 static const char *program = "lsph";
@@ -78,40 +77,25 @@ void tool_refuse_same_file(const char *in, const char *out) {
     tool_usage_error("%s: output would overwrite the input; choose another -o", out);
 }
 
+/* libcore's parsers (lsph/cli.h), their message as a usage error */
 double tool_parse_double(const char *option, const char *text) {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(text, &end);
-  if (!text[0] || *end || errno || !isfinite(v))
-    tool_usage_error("%s: '%s' is not a number", option, text);
+  double v = 0;
+  lsph_error e;
+  if (lsph_cli_number(option, text, &v, &e)) tool_usage_error("%s", e.msg);
   return v;
 }
 
 long tool_parse_long(const char *option, const char *text) {
-  char *end = NULL;
-  errno = 0;
-  long v = strtol(text, &end, 10);
-  if (!text[0] || *end || errno)
-    tool_usage_error("%s: '%s' is not an integer", option, text);
+  long v = 0;
+  lsph_error e;
+  if (lsph_cli_long(option, text, &v, &e)) tool_usage_error("%s", e.msg);
   return v;
 }
 
 int tool_parse_list(const char *option, const char *text, double *v, int max) {
   int n = 0;
-  const char *s = text;
-  for (;;) {
-    char *end = NULL;
-    errno = 0;
-    double x = strtod(s, &end);
-    if (end == s || errno || !isfinite(x) || (*end && *end != ','))
-      tool_usage_error("%s: '%s' is not a comma-separated list of numbers",
-                       option, text);
-    if (n == max)
-      tool_usage_error("%s: '%s' has more than %d numbers", option, text, max);
-    v[n++] = x;
-    if (!*end) break;
-    s = end + 1;
-  }
+  lsph_error e;
+  if (lsph_cli_numbers(option, text, v, max, &n, &e)) tool_usage_error("%s", e.msg);
   return n;
 }
 

@@ -36,8 +36,9 @@ const char *tool_output(const char *path);
 /* Usage error unless out differs from in (same file = same device+inode). */
 void tool_refuse_same_file(const char *in, const char *out);
 
-/* Parse numbers strictly (whole string, finite); usage error naming the
- * option otherwise. */
+/* Parse numbers strictly (whole string, finite) with libcore's parsers
+ * (lsph/cli.h, those of the options libcore parses); their message as a
+ * usage error otherwise (lsph-case). */
 double tool_parse_double(const char *option, const char *text);
 long tool_parse_long(const char *option, const char *text);
 /* Parse "a,b,c,..." into at most max doubles; returns the count. */

@@ -3,13 +3,13 @@
  * values' options are the rows of lsph/material_values.h. */
 #include "lsph/seed_cli.h"
 
-#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "lsph/cli.h"
 #include "lsph/material.h"
 #include "lsph/text.h"
 
@@ -164,36 +164,8 @@ static int need_kind(parser *p, const char *option, int k1, int k2, const char *
   return LSPH_OK;
 }
 
-static int number(const char *option, const char *text, double *v, lsph_error *e) {
-  char *end = NULL;
-  errno = 0;
-  *v = strtod(text, &end);
-  if (!text[0] || *end || errno || !isfinite(*v))
-    return lsph_fail(e, LSPH_EUSAGE, "%s: '%s' is not a number", option, text);
-  return LSPH_OK;
-}
-
-/* "a,b,..." into at most max numbers (tool_parse_list's messages) */
-static int number_list(const char *option, const char *text, double *v, int max, int *n,
-                       lsph_error *e) {
-  *n = 0;
-  for (const char *s = text;;) {
-    char *end = NULL;
-    errno = 0;
-    double x = strtod(s, &end);
-    if (end == s || errno || !isfinite(x) || (*end && *end != ','))
-      return lsph_fail(e, LSPH_EUSAGE, "%s: '%s' is not a comma-separated list of numbers",
-                       option, text);
-    if (*n == max)
-      return lsph_fail(e, LSPH_EUSAGE, "%s: '%s' has more than %d numbers", option, text, max);
-    v[(*n)++] = x;
-    if (!*end) return LSPH_OK;
-    s = end + 1;
-  }
-}
-
 static int positive(const char *option, const char *text, double *v, lsph_error *e) {
-  int rc = number(option, text, v, e);
+  int rc = lsph_cli_number(option, text, v, e);
   if (!rc && !(*v > 0)) rc = lsph_fail(e, LSPH_EUSAGE, "%s: %s must be positive", option, text);
   return rc;
 }
@@ -258,7 +230,7 @@ static int source_option(parser *p, int id, const char *arg, lsph_error *e) {
     case O_RANGE: {
       double v[3];
       int n = 0;
-      if ((rc = number_list("--release-range", arg, v, 2, &n, e))) return rc;
+      if ((rc = lsph_cli_numbers("--release-range", arg, v, 2, &n, e))) return rc;
       if (n != 2) return lsph_fail(e, LSPH_EUSAGE, "--release-range: '%s' is not S1,S2", arg);
       if (!(v[1] > v[0]))
         return lsph_fail(e, LSPH_EUSAGE, "--release-range: S1 %g must be less than S2 %g", v[0],
@@ -308,7 +280,7 @@ static int option(parser *p, int id, const char *arg, lsph_error *e) {
     size_t k = (size_t)(id - O_VALUE);
     char name[80];
     snprintf(name, sizeof name, "--%s", lsph_material_values()[k].option);
-    if ((rc = number(name, arg, lsph_material_at(&scope(p)->over, k), e))) return rc;
+    if ((rc = lsph_cli_number(name, arg, lsph_material_at(&scope(p)->over, k), e))) return rc;
     scope(p)->set |= 1u << k;
     return LSPH_OK;
   }
@@ -403,18 +375,14 @@ static int parse(int argc, char **argv, parser *p, lsph_error *e) {
   all_options(opts);
   getopt_tables(opts, lopts, shorts);
   int ch, rc;
+  const char *arg;
   opterr = 0;
   optind = 0; /* glibc: start afresh (a second parse in one process) */
-  while ((ch = getopt_long(argc, argv, shorts, lopts, NULL)) != -1) {
-    if (ch == ':')
-      return lsph_fail(e, LSPH_EUSAGE, "option '%s' needs a value", argv[optind - 1]);
-    if (ch == '?') {
-      if (optopt) return lsph_fail(e, LSPH_EUSAGE, "unknown option '-%c'", optopt);
-      return lsph_fail(e, LSPH_EUSAGE, "unknown option '%s'", argv[optind - 1]);
-    }
-    if ((rc = option(p, ch, optarg, e))) return rc;
+  while (!(rc = lsph_cli_next(argc, argv, lopts, shorts, &ch, &arg, e)) && ch) {
+    if ((rc = option(p, ch, arg, e))) return rc;
     if (c->help || c->version) return LSPH_OK;
   }
+  if (rc) return rc;
   if (optind < argc) c->input = argv[optind++];
   if (optind < argc) return lsph_fail(e, LSPH_EUSAGE, "unexpected argument '%s'", argv[optind]);
   if (!p->n)

@@ -4,7 +4,6 @@
 #define _GNU_SOURCE /* open_memstream */
 #include "lsph/run_options.h"
 
-#include <errno.h>
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
@@ -12,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lsph/cli.h"
 #include "lsph/hydrostatic.h" /* LSPH_GRAVITY, a default */
 #include "lsph/text.h"
 
@@ -127,21 +127,21 @@ static int enum_value(const lsph_run_control *r, const char *text, int *v, lsph_
 static int set_value(const lsph_run_control *r, const char *text, lsph_run_options *o,
                      lsph_error *e) {
   void *m = member_of(o, r);
-  char *end = NULL;
-  errno = 0;
+  char name[80];
+  snprintf(name, sizeof name, "--%s", r->option);
   switch (r->kind) {
     case LSPH_RC_F64: {
-      double v = strtod(text, &end);
-      if (!text[0] || *end || errno || !isfinite(v))
-        return lsph_fail(e, LSPH_EUSAGE, "--%s: '%s' is not a number", r->option, text);
+      double v;
+      int rc = lsph_cli_number(name, text, &v, e);
+      if (rc) return rc;
       *(double *)m = v;
       return check_range(r, v, text, e);
     }
     case LSPH_RC_INT:
     case LSPH_RC_LONG: {
-      long v = strtol(text, &end, 10);
-      if (!text[0] || *end || errno)
-        return lsph_fail(e, LSPH_EUSAGE, "--%s: '%s' is not an integer", r->option, text);
+      long v;
+      int rc = lsph_cli_long(name, text, &v, e);
+      if (rc) return rc;
       if (r->kind == LSPH_RC_INT && (v < INT_MIN || v > INT_MAX))
         return lsph_fail(e, LSPH_EUSAGE, "--%s: %s is too large", r->option, text);
       if (r->kind == LSPH_RC_INT) *(int *)m = (int)v;

@@ -2,5 +2,5 @@
 lsph_cpp_sources += files('cgal_shim.cpp')
 lsph_sources += files('boundary_from_grid.c', 'normals.c', 'profile.c')
 lsph_sources += files('mesh_io.c', 'raycast.c')
-lsph_sources += files('dem2bnd.c', 'reach.c', 'fall_height.c')
+lsph_sources += files('dem2bnd.c', 'dem2bnd_cli.c', 'reach.c', 'fall_height.c')
 lsph_sources += files('box.c', 'heightfield.c')

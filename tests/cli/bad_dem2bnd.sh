@@ -50,7 +50,7 @@ STDIN=$I/empty.tif refused $P "DEM from an empty stdin" 1 "stdin: empty input" -
 # options
 refused $P "no DEM" 2 "no DEM given" -s 5 -o o.h5
 refused $P "no spacing" 2 "--spacing is required" "$I/plane.tif" -o o.h5
-refused $P "spacing without value" 2 "needs a value" "$I/plane.tif" -o o.h5 -s
+refused $P "spacing without value" 2 "option '-s' needs a value" "$I/plane.tif" -o o.h5 -s
 refused $P "spacing not a number" 2 "--spacing: 'five' is not a number" "$I/plane.tif" -s five -o o.h5
 refused $P "spacing with a unit" 2 "--spacing: '5m' is not a number" "$I/plane.tif" -s 5m -o o.h5
 refused $P "spacing nan" 2 "--spacing: 'nan' is not a number" "$I/plane.tif" -s nan -o o.h5

@@ -78,8 +78,8 @@ postf "at negative" 2 "--at: time -1 must not be negative" "$G" --at -1
 postf "min-thickness zero" 2 "--min-thickness: 0 must be positive" "$G" --min-thickness 0
 postf "alpha not a number" 2 "--alpha: 'x' is not a number" "$G" --alpha x
 postf "rest-fraction 2" 2 "--rest-fraction: 2 must lie between 0 and 1" "$G" --rest-fraction 2
-postf "unknown option" 2 "unknown option --bogus" "$G" --bogus
-postf "option without value" 2 "needs a value" "$G" --rasters
+postf "unknown option" 2 "unknown option '--bogus'" "$G" --bogus
+postf "option without value" 2 "option '--rasters' needs a value" "$G" --rasters
 postf "two inputs" 2 "one run file only" "$G" "$G"
 postf "rasters folder under a file" 1 "afile" "$G" --rasters "$I/afile/r"
 postf "rasters folder's parent missing" 1 "nodir" "$G" --rasters "$T/out/nodir/r"

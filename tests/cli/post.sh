@@ -26,7 +26,7 @@ grep -q '^Usage: lsph-post' "$T/out" && grep -q -- '--observed POLYGON' "$T/out"
 expect_rc 0 "--version" "$POST" --version
 grep -q 'CGAL' "$T/out" || bad "--version names CGAL"
 expect_rc 2 "unknown option" "$POST" --bogus run.h5
-grep -q "^post: unknown option --bogus" "$T/err" || bad "usage message: $(cat "$T/err")"
+grep -q "^post: unknown option '--bogus'" "$T/err" || bad "usage message: $(cat "$T/err")"
 expect_rc 2 "bad number" "$POST" --at soon x.h5
 expect_rc 2 "missing value" "$POST" x.h5 --rasters
 expect_rc 2 "two inputs" "$POST" a.h5 b.h5
