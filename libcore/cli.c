@@ -94,23 +94,30 @@ char *lsph_cli_list(const lsph_cli_option *o, size_t n) {
 
 void lsph_cli_help_lines(lsph_text *t, const lsph_cli_option *o, size_t n, int column,
                          int indent) {
+  size_t line = t->n; /* where the option's line starts */
   for (size_t i = 0; i < n; i++) {
-    size_t start = t->n;
-    if (o[i].letter) lsph_text_printf(t, "  -%c, --%s", o[i].letter, o[i].name);
-    else lsph_text_printf(t, "  %s--%s", indent ? "    " : "", o[i].name);
+    const int first = t->n == line; /* not joined to the row before */
+    if (o[i].letter) lsph_text_printf(t, "%s-%c, --%s", first ? "  " : "", o[i].letter, o[i].name);
+    else lsph_text_printf(t, "%s--%s", first ? (indent ? "      " : "  ") : "", o[i].name);
     if (o[i].meta[0]) lsph_text_printf(t, " %s", o[i].meta);
-    int head = (int)(t->n - start);
     const char *s = o[i].help;
-    if (*s == '\n') lsph_text_printf(t, "\n%*s", column, "");
+    if (!s) { /* the next row shares the line */
+      lsph_text_printf(t, ", ");
+      continue;
+    }
+    int head = (int)(t->n - line);
+    if (!*s) lsph_text_printf(t, "\n");
+    else if (*s == '\n') lsph_text_printf(t, "\n%*s", column, "");
     else if (head < column) lsph_text_printf(t, "%*s", column - head, "");
     else lsph_text_printf(t, "  ");
     if (*s == '\n') s++;
-    for (;;) {
+    while (*s) {
       size_t len = strcspn(s, "\n");
       lsph_text_printf(t, "%.*s\n", (int)len, s);
       if (!s[len]) break;
       s += len + 1;
       lsph_text_printf(t, "%*s", column, "");
     }
+    line = t->n;
   }
 }

@@ -39,6 +39,7 @@ unit_tests = {
   'seed_cli': 'unit/test_seed_cli.c',
   'dem2bnd_cli': 'unit/test_dem2bnd_cli.c',
   'post_cli': 'unit/test_post_cli.c',
+  'case_cli': 'unit/test_case_cli.c',
   'ensemble_lhs': 'unit/test_ensemble_lhs.c',
 }
 foreach name, src : unit_tests

@@ -170,14 +170,20 @@ static void shared(void) {
   CHECK(lsph_cli_numbers("--l", "1,,2", l, 3, &n, &e) == LSPH_EUSAGE, "an empty item");
   static const lsph_cli_option o[] = {{"aa", 'a', 1, 'a', "N", "one\ntwo"},
                                       {"bbbbbbbb", 0, 0, 300, "", "three"},
-                                      {"ccc", 0, 1, 301, "LONGNAME", "\nbelow"}};
+                                      {"ccc", 0, 1, 301, "LONGNAME", "\nbelow"},
+                                      {"d", 0, 1, 302, "M", NULL},
+                                      {"e", 0, 0, 303, "", "shared"},
+                                      {"f", 0, 0, 304, "", NULL},
+                                      {"g", 0, 0, 305, "", ""}};
   lsph_text t = {0};
-  lsph_cli_help_lines(&t, o, 3, 16, 1);
+  lsph_cli_help_lines(&t, o, 7, 16, 1);
   const char *want = "  -a, --aa N    one\n"
                      "                two\n"
                      "      --bbbbbbbb  three\n"
                      "      --ccc LONGNAME\n"
-                     "                below\n";
+                     "                below\n"
+                     "      --d M, --e  shared\n"
+                     "      --f, --g\n";
   CHECK(t.s && !strcmp(t.s, want), "help lines:\n%s", t.s ? t.s : "(none)");
   lsph_text_free(&t);
   char *list = lsph_cli_list(o, 3);

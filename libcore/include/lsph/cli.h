@@ -35,7 +35,9 @@ typedef struct lsph_cli_option {
   int id;           /* what the parse step gives for it (the letter, when there is one) */
   const char *meta; /* the value's name in --help; "" for none */
   const char *help; /* --help text, lines split by '\n'; a leading '\n' starts
-                       it on the line below the option */
+                       it on the line below the option; "": the option alone
+                       on its line; NULL: the next row shares the line
+                       ("--help, --version") */
 } lsph_cli_option;
 
 /* getopt_long's tables of the n options: lopts has n + 1 entries, shorts
