@@ -63,7 +63,7 @@ cflags="-g -O1 -std=gnu11 $san -fsanitize=fuzzer-no-link -DLSPH_VERSION=\"fuzz\"
 libs="$(pkg-config --libs hdf5 gdal) -lembree3 -lgmp -lmpfr -lm"
 objs=()
 for src in libcore/status.c libcore/checked.c libcore/log.c libcore/particles.c libcore/grid.c \
-           libcore/version.c libcore/keyvalue.c libcore/text.c libcore/io/pipefile.c \
+           libcore/version.c libcore/keyvalue.c libcore/text.c libcore/cli.c libcore/io/pipefile.c \
            libcore/source/material.c \
            libcore/terrain/mesh_io.c tools/tool_common.c; do
   o="$out/obj/$(echo "${src%.c}" | tr / _).o"

@@ -157,4 +157,6 @@ char *lsph_post_cli_help(void) {
   return t.s;
 }
 
-char *lsph_post_cli_list(void) { return lsph_cli_list(opts, NOPTS); }
+char *lsph_post_cli_list(void) {
+  return lsph_cli_list(opts, NOPTS);
+}

@@ -213,4 +213,6 @@ char *lsph_dem2bnd_cli_help(void) {
   return t.s;
 }
 
-char *lsph_dem2bnd_cli_list(void) { return lsph_cli_list(opts, NOPTS); }
+char *lsph_dem2bnd_cli_list(void) {
+  return lsph_cli_list(opts, NOPTS);
+}

@@ -1,5 +1,6 @@
 /* libFuzzer target: the shared option parsers of tools/tool_common.c
- * (numbers, integers, lists). The first byte picks the parser, the rest is
+ * (numbers, integers, lists; libcore's lsph/cli.h, whose message they
+ * turn into a usage error). The first byte picks the parser, the rest is
  * the option's text. A usage error exits 2 from inside the parser: linked
  * with --wrap=exit (scripts/fuzz.sh), that exit jumps back here, so that the
  * parsers run in the fuzzer's own process and their coverage is seen. An

@@ -7,7 +7,7 @@
  * validation, and equality; the columns of /materials and their units
  * (io/pipefile.c); lsph-seed's material options, their --help lines and
  * which a material given by options lacks (source/seed_cli.c); lsph-case's
- * material options and default material (tools/case.c); the options of an
+ * material options and default material (source/case_cli.c); the options of an
  * ensemble member's material (ensemble/sample.c: an input named as a key
  * sets that value). A row is
  *
