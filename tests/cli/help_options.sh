@@ -4,9 +4,11 @@
 # getopt_long table, as its hidden --list-options prints them (the sixth,
 # lsph-ensemble, likewise) (lsph-run:
 # generated from the table of libcore/include/lsph/run_controls.h, like its
-# --help; lsph-seed: from the option table of libcore/source/seed_cli.c and
-# the material table, like its --help; the others: tool_list_options over
-# their own tables), against the
+# --help; lsph-seed, lsph-dem2bnd, lsph-post, lsph-case: from their option
+# tables in libcore (source/seed_cli.c, terrain/dem2bnd_cli.c,
+# report/post_cli.c, source/case_cli.c; seed's and case's material options
+# from the material table), like their --help; lsph-ensemble:
+# tool_list_options over its own table), against the
 # options named at the head of --help's option lines.
 #
 # An option line of --help starts with 2 to 8 spaces and '-' (a continuation
