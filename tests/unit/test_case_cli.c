@@ -99,7 +99,8 @@ static void texts(void) {
   CHECK(strstr(opts, "\n  --width M, --height M, --length M, --column M, --angle DEG\n"),
         "the sizes share a line");
   CHECK(strstr(opts, "\n  --help, --version\nExample:"), "--help, --version, then the example");
-  CHECK(strstr(opts, "\n  --density KG_M3 --viscosity PA_S --cohesion PA --friction-angle DEG\n"
+  CHECK(strstr(opts, "\n  --density KG_M3 --viscosity PA_S --cohesion PA --friction-angle DEG "
+                     "--dilatancy-angle DEG --dilatancy-limit EV\n"
                      "                       the material (water:"),
         "the material's line");
   int n = 0;
@@ -112,7 +113,8 @@ static void texts(void) {
           "%s in --help's options", name + 1);
     s = eol + 1;
   }
-  CHECK(n == 19, "14 options, 4 material values and -o listed, not %d", n);
+  CHECK(n == 15 + LSPH_MATERIAL_NVALUES, "14 options, %d material values and -o listed, not %d",
+        (int)LSPH_MATERIAL_NVALUES, n);
   free(help);
   free(list);
 }
