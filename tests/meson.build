@@ -38,6 +38,7 @@ unit_tests = {
   'run_options': 'unit/test_run_options.c',
   'seed_cli': 'unit/test_seed_cli.c',
   'ensemble_lhs': 'unit/test_ensemble_lhs.c',
+  'sim_memory': 'unit/test_sim_memory.c',
 }
 foreach name, src : unit_tests
   test(name, executable('test_' + name, src, dependencies: test_util_dep),

@@ -62,6 +62,7 @@ void lsph_meta_free(lsph_meta *m) {
 
 const char *lsph_file_name(const lsph_file *f) { return f->name; }
 int64_t lsph_file_hid(const lsph_file *f) { return (int64_t)f->fid; }
+size_t lsph_file_loaded_bytes(const lsph_file *f) { return f->loaded_bytes; }
 
 static hsize_t image_size(lsph_file *f);
 

@@ -1,5 +1,6 @@
 #include "cells.h"
 
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -180,14 +181,36 @@ int sph_cells_build(sph_cells *g, const sph_lattice *l, size_t nf, const double 
   return LSPH_OK;
 }
 
+/* Every array of the grid, declared once (freeing and the memory count
+ * are generated from it): X(member, rows in use), the rows a build writes
+ * (nf: the fluid's particles). */
+#define SPH_CELLS_ARRAYS(X)                                                                        \
+  X(fstart, g->ncell + 1)                                                                          \
+  X(bstart, g->ncell + 1)                                                                          \
+  X(bend, g->ncell + 1)                                                                            \
+  X(near, g->ncell + 1)                                                                            \
+  X(fitem, nf + 1)                                                                                 \
+  X(fcell, nf + 1)                                                                                 \
+  X(bactive, g->nbactive + 1)                                                                      \
+  X(bcell, g->nbactive + 1)
+#define SPH_CELLS_COUNT(member, rows) +1
+_Static_assert(sizeof(sph_cells) - offsetof(sph_cells, fstart) ==
+                   (0 SPH_CELLS_ARRAYS(SPH_CELLS_COUNT)) * sizeof(void *) + 3 * sizeof(size_t),
+               "sph_cells: an array not in SPH_CELLS_ARRAYS");
+#undef SPH_CELLS_COUNT
+
+size_t sph_cells_bytes(const sph_cells *g, size_t nf) {
+  size_t bytes = 0;
+#define BYTES(member, rows)                                                                      \
+  if (g->member) bytes += (rows) * sizeof *g->member;
+  SPH_CELLS_ARRAYS(BYTES)
+#undef BYTES
+  return bytes;
+}
+
 void sph_cells_free(sph_cells *g) {
-  free(g->fstart);
-  free(g->fitem);
-  free(g->fcell);
-  free(g->bstart);
-  free(g->bend);
-  free(g->near);
-  free(g->bactive);
-  free(g->bcell);
+#define FREE_C(member, rows) free(g->member);
+  SPH_CELLS_ARRAYS(FREE_C)
+#undef FREE_C
   memset(g, 0, sizeof *g);
 }

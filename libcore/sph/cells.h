@@ -90,5 +90,8 @@ int sph_cells_build(sph_cells *g, const sph_lattice *l, size_t nf, const double 
                     const double *bx, const double *by, const double *bz,
                     size_t max_cells, lsph_error *e);
 void sph_cells_free(sph_cells *g);
+/* The bytes of the grid's rows in use (what the last build wrote; nf: the
+ * fluid's particles). */
+size_t sph_cells_bytes(const sph_cells *g, size_t nf);
 
 #endif

@@ -105,7 +105,13 @@ char *lsph_run_dry_run_report(const lsph_run_summary *sum, const lsph_solver_con
   fprintf(f, "smoothing length:   %.4g m\n", sum->h);
   fprintf(f, "speed of sound:     %.4g m/s (h_max %.4g m)\n", sum->c0, sum->h_max);
   fprintf(f, "first time step:    %.4g s\n", sum->dt0);
-  fprintf(f, "memory:             %.1f MiB\n", sum->memory_bytes / 1048576.0);
+  fprintf(f,
+          "memory:             %.1f MiB peak resident: the sim %.1f, the file %.1f (%s),\n"
+          "                    the process before it %.1f\n",
+          sum->memory_bytes / 1048576.0, sum->memory_sim / 1048576.0,
+          sum->memory_file / 1048576.0,
+          sum->memory_at_end ? "the output's image twice at its save" : "image and copies at the load",
+          sum->memory_base / 1048576.0);
   fprintf(f, "estimated steps:    %.0f to t = %g s%s\n", sum->est_steps, sum->end_time,
           c->until_rest ? " (the --max-time cap)" : "");
   fprintf(f, "estimated wall:     %.0f s (at the first step's time step and cost)\n",

@@ -1,6 +1,7 @@
 #include "pairs.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,35 +16,117 @@ static int grow(void **p, size_t n, size_t size) {
   return 0;
 }
 
+/* Every array of the lists, declared once (sizing, freeing and the memory
+ * count of sph_pairs_bytes are generated from it): X(member, rows,
+ * written, slots), sized for rows (F: the fluid, Q: the active boundary)
+ * times slots elements of its type, of which a build and an evaluation
+ * write (what sph_pairs_bytes counts as resident) every row in use (ALL)
+ * or in each row its entries: FF the fluid's list padded to whole blocks,
+ * BF the active boundary's, BO those of obstacle particles only (the
+ * kernel gradients, which only the obstacle force reads). The fluid's
+ * boundary lists count whole: a build writes only the rows of particles
+ * near a wall, but every reorder puts other particles in those rows, and
+ * over a run the pages written add up to nearly all of them (a 3D dam
+ * break of 54 000 particles: 60% of the rows' pages at the first build,
+ * 75% after 200 steps, tests/unit/test_sim_memory.c). pack_f and
+ * pack_r are aligned (aligned_alloc, not realloc: their contents are an
+ * evaluation's, rewritten before use) and b_friction is sized for the
+ * whole boundary (build). */
+#define SPH_PAIRS_LISTS(X)                                                                         \
+  X(ff_j, F, FF, p->slots_ff)                                                                      \
+  X(ff_f, F, FF, p->slots_ff)                                                                      \
+  X(ff_n, F, ALL, 1)                                                                               \
+  X(fb_j, F, ALL, p->slots_fb)                                                                     \
+  X(fb_f, F, ALL, p->slots_fb)                                                                     \
+  X(fb_n, F, ALL, 1)                                                                               \
+  X(bf_i, Q, BF, p->slots_bf)                                                                      \
+  X(bf_w, Q, BF, p->slots_bf)                                                                      \
+  X(bf_f, Q, BO, p->slots_bf)                                                                      \
+  X(bf_n, Q, ALL, 1)                                                                               \
+  X(x_ref, F, ALL, 1)                                                                              \
+  X(y_ref, F, ALL, 1)                                                                              \
+  X(z_ref, F, ALL, 1)
+#define SPH_PAIRS_PACKED(X)                                                                        \
+  X(pack_f, F, ALL, 8)                                                                             \
+  X(pack_r, F, ALL, 24)
+
+/* The struct's pointers, from ff_j to z_ref, are these arrays and
+ * b_friction: a member added among them without its row here fails to
+ * compile. */
+#define SPH_PAIRS_COUNT(member, rows, written, slots) +1
+_Static_assert(offsetof(sph_pairs, valid) - offsetof(sph_pairs, ff_j) ==
+                   (0 SPH_PAIRS_LISTS(SPH_PAIRS_COUNT) SPH_PAIRS_PACKED(SPH_PAIRS_COUNT) + 1) *
+                       sizeof(void *),
+               "sph_pairs: an array not in SPH_PAIRS_LISTS or SPH_PAIRS_PACKED");
+#undef SPH_PAIRS_COUNT
+
 static int size_arrays(sph_pairs *p, size_t nf, size_t nq, int force) {
   if (!force && nf <= p->cap_nf && nq <= p->cap_nq) return 0;
   size_t cf = nf > p->cap_nf || force ? nf + nf / 8 + 16 : p->cap_nf;
   size_t cq = nq > p->cap_nq || force ? nq + nq / 8 + 16 : p->cap_nq;
   if (cf < p->cap_nf) cf = p->cap_nf;
   if (cq < p->cap_nq) cq = p->cap_nq;
-  if (grow((void **)&p->ff_j, cf * p->slots_ff, sizeof *p->ff_j) ||
-      grow((void **)&p->ff_f, cf * p->slots_ff, sizeof *p->ff_f) ||
-      grow((void **)&p->ff_n, cf, sizeof *p->ff_n) ||
-      grow((void **)&p->fb_j, cf * p->slots_fb, sizeof *p->fb_j) ||
-      grow((void **)&p->fb_f, cf * p->slots_fb, sizeof *p->fb_f) ||
-      grow((void **)&p->fb_n, cf, sizeof *p->fb_n) ||
-      grow((void **)&p->bf_i, cq * p->slots_bf, sizeof *p->bf_i) ||
-      grow((void **)&p->bf_w, cq * p->slots_bf, sizeof *p->bf_w) ||
-      grow((void **)&p->bf_f, cq * p->slots_bf, sizeof *p->bf_f) ||
-      grow((void **)&p->bf_n, cq, sizeof *p->bf_n) ||
-      grow((void **)&p->x_ref, cf, sizeof *p->x_ref) ||
-      grow((void **)&p->y_ref, cf, sizeof *p->y_ref) ||
-      grow((void **)&p->z_ref, cf, sizeof *p->z_ref))
-    return -1;
-  free(p->pack_f);
-  p->pack_f = aligned_alloc(64, cf * 8 * sizeof *p->pack_f);
-  if (!p->pack_f) return -1;
-  free(p->pack_r);
-  p->pack_r = aligned_alloc(64, cf * 24 * sizeof *p->pack_r);
-  if (!p->pack_r) return -1;
+  const size_t F = cf, Q = cq;
+  (void)Q;
+#define GROW(member, rows, written, slots)                                                                \
+  if (grow((void **)&p->member, (rows) * (size_t)(slots), sizeof *p->member)) return -1;
+  SPH_PAIRS_LISTS(GROW)
+#undef GROW
+#define PACK(member, rows, written, slots)                                                                \
+  free(p->member);                                                                               \
+  p->member = aligned_alloc(64, (rows) * (size_t)(slots) * sizeof *p->member);                   \
+  if (!p->member) return -1;
+  SPH_PAIRS_PACKED(PACK)
+#undef PACK
   p->cap_nf = cf;
   p->cap_nq = cq;
   return 0;
+}
+
+/* The bytes of the 4 KiB pages that the written part of the rows of a
+ * list touches: row r (slots elements of esize bytes from base) written in
+ * its first n[r] entries (padded to whole blocks with pad), rows with none
+ * written, or for which skip says so, not at all. A page untouched is not
+ * resident (the lists are realloc'd, not cleared). */
+static size_t touched(const void *base, size_t esize, int slots, const int *n, size_t rows,
+                      int pad, const lsph_sim *s) {
+  const uintptr_t page = 4096;
+  uintptr_t last = 0; /* one past the last page counted */
+  size_t pages = 0;
+  for (size_t r = 0; r < rows; r++) {
+    int k = pad ? sph_pairs_padded(n[r]) : n[r];
+    if (k <= 0) continue;
+    if (s && s->b.kind[s->cells.bactive[r]] != LSPH_BND_OBSTACLE) continue;
+    uintptr_t lo = (uintptr_t)base + r * (size_t)slots * esize, hi = lo + (size_t)k * esize;
+    uintptr_t p0 = lo / page, p1 = (hi - 1) / page + 1;
+    if (p0 < last) p0 = last;
+    if (p1 > p0) pages += p1 - p0, last = p1;
+  }
+  return pages * page;
+}
+
+#define WRITTEN_ALL(member, rows_in_use, slots) (rows_in_use) * (size_t)(slots) * sizeof *p->member
+#define WRITTEN_FF(member, rows_in_use, slots)                                                    \
+  touched(p->member, sizeof *p->member, slots, p->ff_n, NF, 1, NULL)
+#define WRITTEN_BF(member, rows_in_use, slots)                                                    \
+  touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, 0, NULL)
+#define WRITTEN_BO(member, rows_in_use, slots)                                                    \
+  touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, 0, s)
+
+size_t sph_pairs_bytes(const lsph_sim *s, int resident) {
+  const sph_pairs *p = &s->pairs;
+  const size_t F = p->cap_nf, Q = p->cap_nq, NF = p->nf;
+  const size_t NQ = p->nq < s->cells.nbactive ? p->nq : s->cells.nbactive;
+  const size_t F_in_use = NF, Q_in_use = NQ;
+  size_t bytes = p->b_friction ? s->b.n * sizeof *p->b_friction : 0;
+#define BYTES(member, rows, written, slots)                                                      \
+  if (p->member)                                                                                 \
+    bytes += resident ? WRITTEN_##written(member, rows##_in_use, slots)                          \
+                      : (rows) * (size_t)(slots) * sizeof *p->member;
+  SPH_PAIRS_LISTS(BYTES)
+  SPH_PAIRS_PACKED(BYTES)
+#undef BYTES
+  return bytes;
 }
 
 /* Sort a short list of indices (almost sorted already: the fluid is kept in
@@ -299,21 +382,10 @@ int sph_pairs_checkpoint_read(lsph_sim *s, lsph_file *f, const char *group, lsph
 }
 
 void sph_pairs_free(sph_pairs *p) {
-  free(p->ff_j);
-  free(p->ff_f);
-  free(p->ff_n);
-  free(p->fb_j);
-  free(p->fb_f);
-  free(p->fb_n);
-  free(p->bf_i);
-  free(p->bf_w);
-  free(p->bf_f);
-  free(p->bf_n);
-  free(p->pack_f);
-  free(p->pack_r);
+#define FREE_L(member, rows, written, slots) free(p->member);
+  SPH_PAIRS_LISTS(FREE_L)
+  SPH_PAIRS_PACKED(FREE_L)
+#undef FREE_L
   free(p->b_friction);
-  free(p->x_ref);
-  free(p->y_ref);
-  free(p->z_ref);
   memset(p, 0, sizeof *p);
 }

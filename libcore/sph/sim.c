@@ -1,6 +1,7 @@
 /* A scene in memory: set-up (kernel, c0, lattice, domain, travel direction),
  * one evaluation of the rates, one step, and the statistics of a state. */
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -44,14 +45,9 @@ static int fluid_alloc(sph_fluid_state *f, size_t n, int plastic) {
 }
 
 static void boundary_free(sph_boundary_state *b) {
-  double **d[] = {&b->x, &b->y, &b->z, &b->nx, &b->ny, &b->nz, &b->vol, &b->p, &b->rho,
-                  &b->rho0, &b->vx, &b->vy, &b->vz, &b->sumw, &b->tau[0], &b->tau[1],
-                  &b->tau[2], &b->tau[3], &b->tau[4], &b->tau[5]};
-  for (size_t k = 0; k < sizeof d / sizeof *d; k++) free(*d[k]);
-  free(b->kind);
-  free(b->friction);
-  free(b->layer);
-  free(b->key);
+#define FREE_B(type, name, written) free(b->name);
+  SPH_BOUNDARY_ARRAYS(FREE_B)
+#undef FREE_B
   memset(b, 0, sizeof *b);
 }
 
@@ -59,17 +55,59 @@ static int boundary_alloc(sph_boundary_state *b, size_t n) {
   memset(b, 0, sizeof *b);
   b->n = n;
   size_t m = n ? n : 1;
-  double **d[] = {&b->x, &b->y, &b->z, &b->nx, &b->ny, &b->nz, &b->vol, &b->p, &b->rho,
-                  &b->rho0, &b->vx, &b->vy, &b->vz, &b->sumw, &b->tau[0], &b->tau[1],
-                  &b->tau[2], &b->tau[3], &b->tau[4], &b->tau[5]};
   int bad = 0;
-  for (size_t k = 0; k < sizeof d / sizeof *d; k++)
-    if (!(*d[k] = calloc(m, sizeof(double)))) bad = 1;
-  if (!(b->kind = calloc(m, 1)) || !(b->friction = calloc(m, 1)) ||
-      !(b->layer = calloc(m, 1)) || !(b->key = calloc(m, sizeof *b->key)))
-    bad = 1;
+#define ALLOC_B(type, name, written)                                                             \
+  if (!(b->name = calloc(m, sizeof(type)))) bad = 1;
+  SPH_BOUNDARY_ARRAYS(ALLOC_B)
+#undef ALLOC_B
   if (bad) boundary_free(b);
   return bad ? -1 : 0;
+}
+
+/* The boundary's pointers, from x to the last of tau, are the arrays of
+ * SPH_BOUNDARY_ARRAYS: a member added without its row fails to compile. */
+#define COUNT_B(type, name, written) +1
+_Static_assert(sizeof(sph_boundary_state) - offsetof(sph_boundary_state, x) ==
+                   (0 SPH_BOUNDARY_ARRAYS(COUNT_B)) * sizeof(void *),
+               "sph_boundary_state: an array not in SPH_BOUNDARY_ARRAYS");
+#undef COUNT_B
+
+/* The bytes of the sim's heap, from the same tables its arrays are
+ * allocated from (fluid_fields.h, SPH_BOUNDARY_ARRAYS, the lists' and the
+ * grid's tables in pairs.c and cells.c): docs/performance.md, "Memory". */
+size_t lsph_sim_memory(const lsph_sim *s, int resident) {
+  const sph_fluid_state *f = &s->f;
+  const sph_boundary_state *b = &s->b;
+  size_t bytes = sizeof *s + s->nmat * sizeof *s->mat, nf = f->n, nb = b->n;
+#define MEM_SCALAR(type, name, n_, model, kept, ck, col, units, desc)                           \
+  if (f->name) bytes += nf * sizeof(type);
+#define MEM_VECTOR(type, name, n_, model, kept, ck, col, units, desc)                           \
+  for (int k = 0; k < n_; k++)                                                                   \
+    if (f->name[k]) bytes += nf * sizeof(type);
+  SPH_FLUID_SCALARS(MEM_SCALAR)
+  SPH_FLUID_VECTORS(MEM_VECTOR)
+#undef MEM_SCALAR
+#undef MEM_VECTOR
+  /* the extrapolated values are written on the active boundary only */
+  const size_t nba = resident && s->cells.nbactive < nb ? s->cells.nbactive : nb;
+#define MEM_B(type, name, written)                                                               \
+  if (b->name) bytes += (written == SPH_BND_ACTIVE ? nba : nb) * sizeof(type);
+  SPH_BOUNDARY_ARRAYS(MEM_B)
+#undef MEM_B
+  /* the reorder's scratch: the boundary's sort writes nb of perm, a
+   * reorder nf of both (one element of scratch a double at most) */
+  if (resident)
+    bytes += (nb > nf ? nb : nf) * sizeof *s->perm + nf * sizeof *s->scratch;
+  else
+    bytes += (nb + nf + 1) * (sizeof *s->perm + sizeof *s->scratch);
+  bytes += sph_cells_bytes(&s->cells, nf) + sph_pairs_bytes(s, resident);
+  if (s->terrain) {
+    const lsph_heightfield *t = s->terrain;
+    bytes += sizeof *t + (size_t)t->elev.nx * (size_t)t->elev.ny * sizeof *t->elev.z;
+    bytes += t->np * (sizeof *t->s + sizeof *t->z + (t->x ? sizeof *t->x : 0) +
+                      (t->y ? sizeof *t->y : 0));
+  }
+  return bytes;
 }
 
 void lsph_sim_free(lsph_sim *s) {

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "checkpoint.h"
@@ -48,6 +49,7 @@ typedef struct run_ctx {
   double wall0, last_progress, last_ck, t_start;
   long steps_start;
   int pairing_told, held_told;
+  double base_rss; /* bytes resident at the start (the peak so far) */
 } run_ctx;
 
 static int note_group(run_ctx *r, const char *g, double t) {
@@ -306,22 +308,59 @@ static int setup(run_ctx *r, lsph_error *e) {
   return LSPH_OK;
 }
 
+/* The peak resident memory of the run (docs/performance.md, "Memory"):
+ * the process as it was before the file (libraries, HDF5), the sim's
+ * pages (lsph_sim_memory), and the larger of the file's two peaks. At the
+ * load the image is held once by HDF5's core driver while the scene's
+ * copies (lsph_fluid, lsph_boundary) are read and the sim is built from
+ * them (opening it holds the image twice, before the sim). At the end the
+ * output's image is held twice (lsph_file_save serialises a copy): the
+ * input's, every snapshot and the final state (a fluid record each, with
+ * the stress of the elasto-plastic model), the checkpoint's columns and
+ * the maxima's four grids, beside the maxima's five grids in memory. */
+static void dry_run_memory(run_ctx *r) {
+  lsph_run_summary *sum = r->sum;
+  const lsph_sim *s = r->s;
+  const double nf = (double)sum->fluid, nb = (double)sum->boundary;
+  const double image = (double)lsph_file_loaded_bytes(r->f);
+  const double sim = (double)lsph_sim_memory(s, 1);
+  const double copies = nf * (double)lsph_fluid_bytes_per_particle() +
+                        nb * (double)lsph_boundary_bytes_per_particle();
+  double load = image + copies + sim, open = 2 * image;
+  if (open > load) load = open;
+  /* the run's output: snapshots at 0, every, 2 every .. to the end, the
+   * final state, the checkpoint (its columns of doubles, id and the lists'
+   * reference positions) */
+  double snaps = r->c.snapshot_every > 0 && r->end > 0 ? floor(r->end / r->c.snapshot_every) + 1
+                                                       : 0;
+  double record = (double)lsph_fluid_bytes_per_particle() + (s->plastic ? 7.0 * 8 : 0.0);
+  int columns = 0;
+  const int ck_mask = SPH_CK_STATE | (r->c.integrator == LSPH_INTEGRATOR_PEC ? SPH_CK_LAGGED : 0) |
+                      (r->c.freeze_speed > 0 ? SPH_CK_REST : 0);
+#define CK_SCALAR(type, name, n_, model, kept, ck, col, units, desc)                            \
+  if (((ck) & ck_mask) && (model == SPH_ALL || s->plastic)) columns += 1;
+#define CK_VECTOR(type, name, n_, model, kept, ck, col, units, desc)                            \
+  if (((ck) & ck_mask) && (model == SPH_ALL || s->plastic)) columns += n_;
+  SPH_FLUID_SCALARS(CK_SCALAR)
+  SPH_FLUID_VECTORS(CK_VECTOR)
+#undef CK_SCALAR
+#undef CK_VECTOR
+  double grid = r->max.on ? (double)r->max.elev.nx * (double)r->max.elev.ny * 8.0 : 0.0;
+  double out = image + (snaps + 1) * nf * record + nf * 8.0 * (columns + 1 + 3) + 4 * grid;
+  double end = 2 * out + 5 * grid + sim;
+  sum->memory_base = r->base_rss;
+  sum->memory_sim = sim;
+  sum->memory_at_end = end > load;
+  sum->memory_file = (end > load ? end : load) - sim;
+  sum->memory_bytes = sum->memory_base + sim + sum->memory_file;
+}
+
 /* The dry run: the memory the run takes, and its steps and wall time from
  * the first time step and the time of an evaluation. */
 static void dry_run(run_ctx *r, lsph_error *e) {
   lsph_sim *s = r->s;
   lsph_run_summary *sum = r->sum;
-  /* memory: the solver's arrays (about 40 doubles a fluid particle, and
-   * the 32 packed for the pair loops; 27 and a friction flag a boundary
-   * particle), the neighbour grid, the neighbour lists (slots of 12 bytes
-   * for fluid pairs, 20 for boundary-fluid pairs) and the file image */
-  const sph_pairs *pl = &s->pairs;
-  sum->memory_bytes = (double)sum->fluid * (72 * 8 + 24) + (double)sum->boundary * (28 * 8 + 12) +
-                      (double)s->cells.ncell * 33 +
-                      (double)sum->fluid * 12.0 * (pl->slots_ff + pl->slots_fb) +
-                      (double)s->cells.nbactive * 20.0 * pl->slots_bf +
-                      (double)(sum->fluid * lsph_fluid_bytes_per_particle() +
-                               sum->boundary * lsph_boundary_bytes_per_particle());
+  dry_run_memory(r);
   double t0 = wall_now();
   int reps = 0;
   do {
@@ -566,6 +605,8 @@ int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *cin,
   r.rq = rq;
   r.lg = lg;
   r.sum = sum;
+  struct rusage ru;
+  if (rq->dry_run && !getrusage(RUSAGE_SELF, &ru)) r.base_rss = 1024.0 * (double)ru.ru_maxrss;
   if (rq->threads > 0) omp_set_num_threads(rq->threads);
   const char *status = "completed";
   int rc = load(&r, cin, e);

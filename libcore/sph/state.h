@@ -37,6 +37,40 @@ typedef struct sph_fluid_state {
 #undef SPH_DECLARE_VECTOR
 } sph_fluid_state;
 
+/* Every per-particle array of the boundary state, declared once (the
+ * struct's members, their allocation, freeing and the memory count of
+ * lsph_sim_memory are generated from it): X(type, member, written), the
+ * member as an lvalue of a sph_boundary_state *b, written SPH_BND_ALL when
+ * every particle's value is set at the start, SPH_BND_ACTIVE when only the
+ * active particles' are (the extrapolated values: the other pages of these
+ * arrays stay untouched, and not resident). */
+enum { SPH_BND_ALL = 0, SPH_BND_ACTIVE = 1 };
+#define SPH_BOUNDARY_ARRAYS(X)                                                                     \
+  X(double, x, SPH_BND_ALL)                                                                        \
+  X(double, y, SPH_BND_ALL)                                                                        \
+  X(double, z, SPH_BND_ALL)                                                                        \
+  X(double, nx, SPH_BND_ALL)                                                                       \
+  X(double, ny, SPH_BND_ALL)                                                                       \
+  X(double, nz, SPH_BND_ALL)                                                                       \
+  X(double, vol, SPH_BND_ALL)                                                                      \
+  X(uint8_t, kind, SPH_BND_ALL)                                                                    \
+  X(uint8_t, friction, SPH_BND_ALL)                                                                \
+  X(uint8_t, layer, SPH_BND_ALL)                                                                   \
+  X(int64_t, key, SPH_BND_ALL)                                                                     \
+  X(double, rho, SPH_BND_ALL)                                                                      \
+  X(double, rho0, SPH_BND_ALL)                                                                     \
+  X(double, p, SPH_BND_ACTIVE)                                                                     \
+  X(double, vx, SPH_BND_ACTIVE)                                                                    \
+  X(double, vy, SPH_BND_ACTIVE)                                                                    \
+  X(double, vz, SPH_BND_ACTIVE)                                                                    \
+  X(double, sumw, SPH_BND_ACTIVE)                                                                  \
+  X(double, tau[0], SPH_BND_ACTIVE)                                                                \
+  X(double, tau[1], SPH_BND_ACTIVE)                                                                \
+  X(double, tau[2], SPH_BND_ACTIVE)                                                                \
+  X(double, tau[3], SPH_BND_ACTIVE)                                                                \
+  X(double, tau[4], SPH_BND_ACTIVE)                                                                \
+  X(double, tau[5], SPH_BND_ACTIVE)
+
 typedef struct sph_boundary_state {
   size_t n;
   double *x, *y, *z, *nx, *ny, *nz, *vol;

@@ -52,6 +52,8 @@ void lsph_file_close(lsph_file *f);
 const char *lsph_file_name(const lsph_file *f);
 /* The raw HDF5 file id (hid_t) for code that writes its own groups. */
 int64_t lsph_file_hid(const lsph_file *f);
+/* The bytes of the image a loaded file was opened from (0 for a new one). */
+size_t lsph_file_loaded_bytes(const lsph_file *f);
 
 int lsph_file_get_meta(lsph_file *f, lsph_meta *m, lsph_error *e);
 /* Appends "program version args..." as one line of the root `history`;

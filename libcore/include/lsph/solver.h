@@ -79,6 +79,13 @@ int lsph_sim_create(int dim, double dp, const lsph_boundary *b, const lsph_fluid
                     const lsph_materials *mat, const lsph_solver_controls *c,
                     lsph_sim **out, lsph_error *e);
 void lsph_sim_free(lsph_sim *s);
+/* The bytes the sim holds on the heap: the state arrays of the field
+ * tables, the neighbour lists with their slots as sized, the packed rows,
+ * the boundary, the cell lists and the terrain (docs/performance.md,
+ * "Memory"). resident 1: the pages written so far (the rows in use, the
+ * boundary's extrapolated values on its active particles), what peak RSS
+ * measures; 0: the capacity allocated. */
+size_t lsph_sim_memory(const lsph_sim *s, int resident);
 
 /* The terrain of a scene on a DEM as a height function: after every step a
  * fluid particle below its surface is put back on it (docs/solver.md,
@@ -154,7 +161,11 @@ typedef struct lsph_run_request {
 
 typedef struct lsph_run_summary {
   size_t fluid, boundary, active_boundary;
-  double memory_bytes;
+  /* dry run: the peak resident memory expected, bytes, and its parts: the
+   * process before the file (libraries), the sim (lsph_sim_memory), the
+   * file images and copies at the peak (docs/performance.md, "Memory") */
+  double memory_bytes, memory_base, memory_sim, memory_file;
+  int memory_at_end;        /* the peak is the output's save (else the load) */
   double h, c0, h_max, dt0;
   double est_steps, est_seconds; /* dry run: estimated steps and wall time */
   int dim;                  /* 2 or 3 */
