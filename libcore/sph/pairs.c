@@ -23,12 +23,14 @@ static int grow(void **p, size_t n, size_t size) {
  * write (what sph_pairs_bytes counts as resident) every row in use (ALL)
  * or in each row its entries: FF the fluid's list padded to whole blocks,
  * BF the active boundary's, BO those of obstacle particles only (the
- * kernel gradients, which only the obstacle force reads). The fluid's
- * boundary lists count whole: a build writes only the rows of particles
- * near a wall, but every reorder puts other particles in those rows, and
- * over a run the pages written add up to nearly all of them (a 3D dam
- * break of 54 000 particles: 60% of the rows' pages at the first build,
- * 75% after 200 steps, tests/unit/test_sim_memory.c). pack_f and
+ * kernel gradients, which only the obstacle force reads), and FB the
+ * fluid's boundary lists, whole at a run's peak (resident 1): a build
+ * writes only the rows of particles near a wall, but every reorder puts
+ * other particles in those rows, and over a run the pages written add up
+ * to nearly all of them (a 3D dam break of 54 000 particles: 60% of the
+ * rows' pages at the first build, 75% after 200 steps); the pages the
+ * builds so far wrote with resident 2, the last build's rows of entries
+ * (exact after the first build). pack_f and
  * pack_r are aligned (aligned_alloc, not realloc: their contents are an
  * evaluation's, rewritten before use) and b_friction is sized for the
  * whole boundary (build). */
@@ -36,8 +38,8 @@ static int grow(void **p, size_t n, size_t size) {
   X(ff_j, F, FF, p->slots_ff)                                                                      \
   X(ff_f, F, FF, p->slots_ff)                                                                      \
   X(ff_n, F, ALL, 1)                                                                               \
-  X(fb_j, F, ALL, p->slots_fb)                                                                     \
-  X(fb_f, F, ALL, p->slots_fb)                                                                     \
+  X(fb_j, F, FB, p->slots_fb)                                                                      \
+  X(fb_f, F, FB, p->slots_fb)                                                                      \
   X(fb_n, F, ALL, 1)                                                                               \
   X(bf_i, Q, BF, p->slots_bf)                                                                      \
   X(bf_w, Q, BF, p->slots_bf)                                                                      \
@@ -108,6 +110,9 @@ static size_t touched(const void *base, size_t esize, int slots, const int *n, s
 #define WRITTEN_ALL(member, rows_in_use, slots) (rows_in_use) * (size_t)(slots) * sizeof *p->member
 #define WRITTEN_FF(member, rows_in_use, slots)                                                    \
   touched(p->member, sizeof *p->member, slots, p->ff_n, NF, 1, NULL)
+#define WRITTEN_FB(member, rows_in_use, slots)                                                    \
+  (resident == 2 ? touched(p->member, sizeof *p->member, slots, p->fb_n, NF, 1, NULL)             \
+                 : WRITTEN_ALL(member, rows_in_use, slots))
 #define WRITTEN_BF(member, rows_in_use, slots)                                                    \
   touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, 0, NULL)
 #define WRITTEN_BO(member, rows_in_use, slots)                                                    \

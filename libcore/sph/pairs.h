@@ -92,8 +92,9 @@ SPH_PREFETCH_INLINE void sph_pairs_prefetch(const void *row, size_t bytes, const
  * listed pair from the current positions. */
 int sph_pairs_update(struct lsph_sim *s, lsph_error *e);
 void sph_pairs_free(sph_pairs *p);
-/* The bytes the lists hold: resident 1, the rows a build and an
- * evaluation write (what peak RSS sees); 0, the capacity as sized. */
+/* The bytes the lists hold: resident 1, the pages a run writes by its
+ * peak (what peak RSS sees); 2, the pages written by the builds so far
+ * (exact after the first); 0, the capacity as sized. */
 size_t sph_pairs_bytes(const struct lsph_sim *s, int resident);
 /* A checkpoint's part (GROUP): the fluid positions at the last build (none
  * while the lists are not valid); read, the lists built from them (a file

@@ -82,9 +82,11 @@ void lsph_sim_free(lsph_sim *s);
 /* The bytes the sim holds on the heap: the state arrays of the field
  * tables, the neighbour lists with their slots as sized, the packed rows,
  * the boundary, the cell lists and the terrain (docs/performance.md,
- * "Memory"). resident 1: the pages written so far (the rows in use, the
- * boundary's extrapolated values on its active particles), what peak RSS
- * measures; 0: the capacity allocated. */
+ * "Memory"). resident 1: the pages a run has written by its peak (the
+ * rows in use, the fluid's boundary lists whole, the boundary's
+ * extrapolated values on its active particles), what peak RSS measures;
+ * 2: the pages written so far (the fluid's boundary lists as the builds so
+ * far wrote them); 0: the capacity allocated. */
 size_t lsph_sim_memory(const lsph_sim *s, int resident);
 
 /* The terrain of a scene on a DEM as a height function: after every step a
@@ -166,8 +168,12 @@ typedef struct lsph_run_summary {
    * file images and copies at the peak (docs/performance.md, "Memory") */
   double memory_bytes, memory_base, memory_sim, memory_file;
   int memory_at_end;        /* the peak is the output's save (else the load) */
+  double memory_short;      /* the peak of a short run (a few reorders): the
+                               fluid's boundary lists as first written */
   double h, c0, h_max, dt0;
   double est_steps, est_seconds; /* dry run: estimated steps and wall time */
+  double est_step_first, est_step_rest; /* dry run: s, the first step (a reorder and
+                                           a list build), the mean of those after it */
   int dim;                  /* 2 or 3 */
   double dp;                /* m, the file's particle spacing */
   int dt0_limit;            /* enum lsph_dt_limit of the first step */
