@@ -70,13 +70,13 @@ static int size_arrays(sph_pairs *p, size_t nf, size_t nq, int force) {
   if (cq < p->cap_nq) cq = p->cap_nq;
   const size_t F = cf, Q = cq;
   (void)Q;
-#define GROW(member, rows, written, slots)                                                                \
+#define GROW(member, rows, written, slots)                                                         \
   if (grow((void **)&p->member, (rows) * (size_t)(slots), sizeof *p->member)) return -1;
   SPH_PAIRS_LISTS(GROW)
 #undef GROW
-#define PACK(member, rows, written, slots)                                                                \
-  free(p->member);                                                                               \
-  p->member = aligned_alloc(64, (rows) * (size_t)(slots) * sizeof *p->member);                   \
+#define PACK(member, rows, written, slots)                                                         \
+  free(p->member);                                                                                 \
+  p->member = aligned_alloc(64, (rows) * (size_t)(slots) * sizeof *p->member);                     \
   if (!p->member) return -1;
   SPH_PAIRS_PACKED(PACK)
 #undef PACK
@@ -108,14 +108,14 @@ static size_t touched(const void *base, size_t esize, int slots, const int *n, s
 }
 
 #define WRITTEN_ALL(member, rows_in_use, slots) (rows_in_use) * (size_t)(slots) * sizeof *p->member
-#define WRITTEN_FF(member, rows_in_use, slots)                                                    \
+#define WRITTEN_FF(member, rows_in_use, slots)                                                     \
   touched(p->member, sizeof *p->member, slots, p->ff_n, NF, 1, NULL)
-#define WRITTEN_FB(member, rows_in_use, slots)                                                    \
-  (resident == 2 ? touched(p->member, sizeof *p->member, slots, p->fb_n, NF, 1, NULL)             \
+#define WRITTEN_FB(member, rows_in_use, slots)                                                     \
+  (resident == 2 ? touched(p->member, sizeof *p->member, slots, p->fb_n, NF, 1, NULL)              \
                  : WRITTEN_ALL(member, rows_in_use, slots))
-#define WRITTEN_BF(member, rows_in_use, slots)                                                    \
+#define WRITTEN_BF(member, rows_in_use, slots)                                                     \
   touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, 0, NULL)
-#define WRITTEN_BO(member, rows_in_use, slots)                                                    \
+#define WRITTEN_BO(member, rows_in_use, slots)                                                     \
   touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, 0, s)
 
 size_t sph_pairs_bytes(const lsph_sim *s, int resident) {
@@ -124,9 +124,9 @@ size_t sph_pairs_bytes(const lsph_sim *s, int resident) {
   const size_t NQ = p->nq < s->cells.nbactive ? p->nq : s->cells.nbactive;
   const size_t F_in_use = NF, Q_in_use = NQ;
   size_t bytes = p->b_friction ? s->b.n * sizeof *p->b_friction : 0;
-#define BYTES(member, rows, written, slots)                                                      \
-  if (p->member)                                                                                 \
-    bytes += resident ? WRITTEN_##written(member, rows##_in_use, slots)                          \
+#define BYTES(member, rows, written, slots)                                                        \
+  if (p->member)                                                                                   \
+    bytes += resident ? WRITTEN_##written(member, rows##_in_use, slots)                            \
                       : (rows) * (size_t)(slots) * sizeof *p->member;
   SPH_PAIRS_LISTS(BYTES)
   SPH_PAIRS_PACKED(BYTES)

@@ -10,7 +10,8 @@
 # memory (/usr/bin/time) and the dry run's estimate of it. Leaves in OUTDIR
 # scaling.tsv (one line a run), summary.tsv (medians per size) and the chart
 # performance-scaling.png (particle-steps per second and memory per fluid
-# particle against the fluid count); prints the summary and the verdicts:
+# particle against the fluid count; also copied to
+# docs/img/performance-scaling.png); prints the summary and the verdicts:
 # particle-steps/s flat within 15% (largest over smallest median) and
 # memory linear (a least-squares fit RSS = a + b fluid + c boundary within
 # 5% at every size).
@@ -152,4 +153,5 @@ print("memory: RSS = %.1f MiB + %.0f bytes a fluid particle + %.0f bytes a bound
       "linear within 5%" if res <= 0.05 else "NOT linear within 5%"))
 PY
 gnuplot -e "dir='$out'" scripts/bench/scaling.gp
-say "chart: $out/performance-scaling.png; table: $out/summary.tsv"
+cp "$out/performance-scaling.png" docs/img/performance-scaling.png
+say "chart: $out/performance-scaling.png (copied to docs/img/); table: $out/summary.tsv"
