@@ -27,8 +27,9 @@ static int grow(void **p, size_t n, size_t size) {
  * fluid's boundary lists, whole at a run's peak (resident 1): a build
  * writes only the rows of particles near a wall, but every reorder puts
  * other particles in those rows, and over a run the pages written add up
- * to nearly all of them (a 3D dam break of 54 000 particles: 60% of the
- * rows' pages at the first build, 75% after 200 steps); the pages the
+ * to nearly all of them (a 3D dam break of 54 000 particles: of fb_f's
+ * pages in use 58% resident after the first step, 62% after 200; the
+ * process then grows past the whole count by 600 steps); the pages the
  * builds so far wrote with resident 2, the last build's rows of entries
  * (exact after the first build). pack_f and
  * pack_r are aligned (aligned_alloc, not realloc: their contents are an

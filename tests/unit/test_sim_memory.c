@@ -3,13 +3,14 @@
  * added (/proc/self/statm, before and after; the OpenMP threads started
  * beforehand by a small sim) is compared with the count of the pages the
  * sim has written (under MALLOC_PERTURB_, which meson test sets and with
- * which malloc writes what it hands out, of the pages allocated). The scene is a layer two particles deep over the floor
- * of a square tank, 51 200 fluid particles, so that every row of every
- * neighbour list is written (in a deep mass the fluid's boundary lists
- * are written only near the walls at first, and the count, which takes
- * them whole for a run's peak, is above the growth: 185 MiB against 173
- * MiB on the 3D dam break of 54 000 particles after 20 steps, 191 MiB after
- * 600; docs/performance.md, "Memory").
+ * which malloc writes what it hands out, of the pages allocated). The
+ * scene is a layer two particles deep over the floor of a square tank,
+ * 51 200 fluid particles, so that every row of every neighbour list is
+ * written (in a deep mass the fluid's boundary lists are written only near
+ * the walls at first, and the count, which takes them whole for a run's
+ * peak, is above the growth at the start: on the 3D dam break of 54 000
+ * particles a count of 185 MiB, a growth of 173 MiB after 20 steps and of
+ * 192 MiB after 600; docs/performance.md, "Memory").
  *
  * Bound: the count within 3% of the measured growth. What the count
  * leaves out is malloc's headers (16 bytes an array, about 80 arrays),
