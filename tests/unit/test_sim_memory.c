@@ -92,7 +92,7 @@ static void measure(const char *what, double side, double dp, int layers, int st
 
 int main(void) {
   lsph_materials mat = {0};
-  lsph_material water = {"water", 1000, 1e-3, 0, 0};
+  lsph_material water = {"water", 1000, 1e-3, 0, 0, 0, 0.05};
   lsph_materials_add(&mat, &water);
   lsph_solver_controls c;
   lsph_solver_defaults(&c);
