@@ -91,6 +91,12 @@ static void measure(const char *what, double side, double dp, int layers, int st
 }
 
 int main(void) {
+#if defined(__SANITIZE_ADDRESS__)
+  /* AddressSanitizer's shadow memory, red zones and quarantine are resident
+   * too: the process's growth no longer measures the sim's arrays */
+  printf("skipped under AddressSanitizer (its own memory is resident too)\n");
+  return 77;
+#endif
   lsph_materials mat = {0};
   lsph_material water = {"water", 1000, 1e-3, 0, 0, 0, 0.05};
   lsph_materials_add(&mat, &water);
