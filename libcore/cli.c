@@ -85,11 +85,7 @@ char *lsph_cli_list(const lsph_cli_option *o, size_t n) {
     lsph_text_printf(&t, "--%s\n", o[i].name);
     if (o[i].letter) lsph_text_printf(&t, "-%c\n", o[i].letter);
   }
-  if (t.failed) {
-    lsph_text_free(&t);
-    return NULL;
-  }
-  return t.s;
+  return lsph_text_take(&t);
 }
 
 void lsph_cli_help_lines(lsph_text *t, const lsph_cli_option *o, size_t n, int column,
@@ -120,4 +116,13 @@ void lsph_cli_help_lines(lsph_text *t, const lsph_cli_option *o, size_t n, int c
     }
     line = t->n;
   }
+}
+
+char *lsph_cli_help(const char *intro, const lsph_cli_option *o, size_t n, int column,
+                    int indent, const char *outro) {
+  lsph_text t = {0};
+  lsph_text_printf(&t, "%s", intro);
+  lsph_cli_help_lines(&t, o, n, column, indent);
+  lsph_text_printf(&t, "%s", outro);
+  return lsph_text_take(&t);
 }

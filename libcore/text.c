@@ -65,3 +65,8 @@ void lsph_text_range(double lo, double hi, int lo_closed, int hi_closed, char *o
   lsph_text_g(hi, b, sizeof b);
   snprintf(out, size, "%c%s, %s%c", lo_closed ? '[' : '(', a, b, hi_closed ? ']' : ')');
 }
+
+char *lsph_text_take(lsph_text *t) {
+  if (t->failed) lsph_text_free(t);
+  return t->s;
+}

@@ -3,8 +3,6 @@
  * seeded pipeline file, so that they run through the real file contract
  * and the real lsph-run. The options are parsed, and the scenes built, by
  * libcore (lsph/case_cli.h). */
-#include <stdio.h>
-#include <stdlib.h>
 
 #include "lsph/case_cli.h"
 #include "tool_common.h"
@@ -17,17 +15,9 @@ int main(int argc, char **argv) {
   int st = lsph_case_cli_parse(argc, argv, &c, &e);
   if (st == LSPH_EUSAGE) tool_usage_error("%s", e.msg);
   if (st) return tool_report(st, &e);
-  if (c.help || c.list_options) {
-    char *text = c.help ? lsph_case_cli_help() : lsph_case_cli_list();
-    if (!text) return tool_report(lsph_fail(&e, LSPH_ENOMEM, "out of memory"), &e);
-    fputs(text, stdout);
-    free(text);
-    return 0;
-  }
-  if (c.version) {
-    tool_print_version();
-    return 0;
-  }
+  int info = tool_info(c.help, c.list_options, c.version, lsph_case_cli_help,
+                       lsph_case_cli_list);
+  if (info >= 0) return info;
   const char *out = tool_output(c.output);
   return tool_report(lsph_case_write(&c, out, argc, argv, &e), &e);
 }

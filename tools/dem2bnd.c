@@ -1,8 +1,6 @@
 /* lsph-dem2bnd: a DEM to boundary particles with normals (the terrain
  * stage). A thin main over lsph_dem2bnd; the options are parsed by libcore
  * (lsph/dem2bnd_cli.h). */
-#include <stdio.h>
-#include <stdlib.h>
 
 #include "lsph/dem2bnd_cli.h"
 #include "tool_common.h"
@@ -15,17 +13,9 @@ int main(int argc, char **argv) {
   int st = lsph_dem2bnd_cli_parse(argc, argv, &c, &e);
   if (st == LSPH_EUSAGE) tool_usage_error("%s", e.msg);
   if (st) return tool_report(st, &e);
-  if (c.help || c.list_options) {
-    char *text = c.help ? lsph_dem2bnd_cli_help() : lsph_dem2bnd_cli_list();
-    if (!text) return tool_report(lsph_fail(&e, LSPH_ENOMEM, "out of memory"), &e);
-    fputs(text, stdout);
-    free(text);
-    return 0;
-  }
-  if (c.version) {
-    tool_print_version();
-    return 0;
-  }
+  int info = tool_info(c.help, c.list_options, c.version, lsph_dem2bnd_cli_help,
+                       lsph_dem2bnd_cli_list);
+  if (info >= 0) return info;
   c.o.output = tool_output(c.o.output);
   tool_refuse_same_file(c.o.dem, c.o.output);
   lsph_log lg = tool_log(c.quiet);

@@ -17,17 +17,9 @@ int main(int argc, char **argv) {
   int st = lsph_post_cli_parse(argc, argv, &c, &e);
   if (st == LSPH_EUSAGE) tool_usage_error("%s", e.msg);
   if (st) return tool_report(st, &e);
-  if (c.help || c.list_options) {
-    char *text = c.help ? lsph_post_cli_help() : lsph_post_cli_list();
-    if (!text) return tool_report(lsph_fail(&e, LSPH_ENOMEM, "out of memory"), &e);
-    fputs(text, stdout);
-    free(text);
-    return 0;
-  }
-  if (c.version) {
-    tool_print_version();
-    return 0;
-  }
+  int info = tool_info(c.help, c.list_options, c.version, lsph_post_cli_help,
+                       lsph_post_cli_list);
+  if (info >= 0) return info;
   const char *in = tool_input(c.input);
   lsph_log lg = tool_log(c.quiet);
   tool_plotter plotter;

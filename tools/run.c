@@ -19,17 +19,9 @@ int main(int argc, char **argv) {
   lsph_run_options o;
   lsph_error e = {0};
   if (lsph_run_options_parse(argc, argv, &o, &e)) tool_usage_error("%s", e.msg);
-  if (o.help || o.list_options) {
-    char *text = o.help ? lsph_run_options_help() : lsph_run_options_list();
-    if (!text) return tool_report(lsph_fail(&e, LSPH_ENOMEM, "out of memory"), &e);
-    fputs(text, stdout);
-    free(text);
-    return 0;
-  }
-  if (o.version) {
-    tool_print_version();
-    return 0;
-  }
+  int info = tool_info(o.help, o.list_options, o.version, lsph_run_options_help,
+                       lsph_run_options_list);
+  if (info >= 0) return info;
   lsph_run_request *rq = &o.rq;
   if (!rq->resume) rq->input = tool_input(rq->input);
   if (!rq->dry_run) {

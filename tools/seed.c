@@ -18,17 +18,9 @@ int main(int argc, char **argv) {
     if (st == LSPH_EUSAGE) tool_usage_error("%s", e.msg);
     return tool_report(st, &e);
   }
-  if (c.help || c.list_options) {
-    char *text = c.help ? lsph_seed_cli_help() : lsph_seed_cli_list();
-    if (!text) return tool_report(lsph_fail(&e, LSPH_ENOMEM, "out of memory"), &e);
-    fputs(text, stdout);
-    free(text);
-    return 0;
-  }
-  if (c.version) {
-    tool_print_version();
-    return 0;
-  }
+  int info = tool_info(c.help, c.list_options, c.version, lsph_seed_cli_help,
+                       lsph_seed_cli_list);
+  if (info >= 0) return info;
   c.input = tool_input(c.input);
   c.output = tool_output(c.output);
   tool_refuse_same_file(c.input, c.output);

@@ -129,3 +129,22 @@ void tool_progress_done(void) {
     progress_drawn = 0;
   }
 }
+
+int tool_info(int help, int list_options, int version, char *(*help_text)(void),
+              char *(*list_text)(void)) {
+  if (help || list_options) {
+    char *text = help ? help_text() : list_text();
+    if (!text) {
+      lsph_error e;
+      return tool_report(lsph_fail(&e, LSPH_ENOMEM, "out of memory"), &e);
+    }
+    fputs(text, stdout);
+    free(text);
+    return 0;
+  }
+  if (version) {
+    tool_print_version();
+    return 0;
+  }
+  return -1;
+}

@@ -22,6 +22,13 @@ int tool_report(int status, const lsph_error *e);
 /* Print the versions of lsph and its libraries on stdout. */
 void tool_print_version(void);
 
+/* --help, the hidden --list-options and --version, as the library's parser
+ * of the tool found them asked: print help_text() or list_text() (malloc'd
+ * by the library) or the versions on stdout and return the exit status;
+ * -1 when none was asked and the tool goes on. */
+int tool_info(int help, int list_options, int version, char *(*help_text)(void),
+              char *(*list_text)(void));
+
 /* The hidden --list-options (tests/cli/help_options.sh): when it is the
  * only argument, print the options getopt_long is given, one a line
  * ("--name", and "-x" for each letter of shorts), and exit 0. */

@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "lsph/cli.h"
-#include "lsph/text.h"
 
 enum {
   O_JSON = 256, O_AT, O_RASTERS, O_OUTLINE, O_PLOTS, O_OBSERVED, O_MIN_THICKNESS, O_ALPHA,
@@ -146,15 +145,7 @@ static const char outro[] =
 #define TEXT_COLUMN 22
 
 char *lsph_post_cli_help(void) {
-  lsph_text t = {0};
-  lsph_text_printf(&t, "%s", intro);
-  lsph_cli_help_lines(&t, opts, NOPTS, TEXT_COLUMN, 0);
-  lsph_text_printf(&t, "%s", outro);
-  if (t.failed) {
-    lsph_text_free(&t);
-    return NULL;
-  }
-  return t.s;
+  return lsph_cli_help(intro, opts, NOPTS, TEXT_COLUMN, 0, outro);
 }
 
 char *lsph_post_cli_list(void) {

@@ -145,9 +145,5 @@ char *lsph_report_format(const lsph_report *r, int json) {
     num(&c, "runout_difference_m", r->runout_difference_m, "m");
   }
   if (json) lsph_text_printf(&t, "\n}\n");
-  if (t.failed) {
-    lsph_text_free(&t);
-    return NULL;
-  }
-  return t.s;
+  return lsph_text_take(&t);
 }

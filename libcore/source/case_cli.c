@@ -208,11 +208,7 @@ char *lsph_case_cli_help(void) {
   lsph_text_printf(&t, ")\n");
   lsph_cli_help_lines(&t, fixed + NBEFORE, NFIXED - NBEFORE, TEXT_COLUMN, 0);
   lsph_text_printf(&t, "%s", outro);
-  if (t.failed) {
-    lsph_text_free(&t);
-    return NULL;
-  }
-  return t.s;
+  return lsph_text_take(&t);
 }
 
 char *lsph_case_cli_list(void) {

@@ -524,11 +524,7 @@ char *lsph_seed_cli_help(void) {
     }
   }
   lsph_text_printf(&t, "%s", outro);
-  if (t.failed) {
-    lsph_text_free(&t);
-    return NULL;
-  }
-  return t.s;
+  return lsph_text_take(&t);
 }
 
 char *lsph_seed_cli_list(void) {
@@ -539,9 +535,5 @@ char *lsph_seed_cli_list(void) {
     lsph_text_printf(&t, "--%s\n", opts[i].name);
     if (opts[i].letter) lsph_text_printf(&t, "-%c\n", opts[i].letter);
   }
-  if (t.failed) {
-    lsph_text_free(&t);
-    return NULL;
-  }
-  return t.s;
+  return lsph_text_take(&t);
 }

@@ -7,7 +7,6 @@
 #include <string.h>
 
 #include "lsph/cli.h"
-#include "lsph/text.h"
 
 #define STR_(x) #x
 #define STR(x) STR_(x)
@@ -202,15 +201,7 @@ static const char outro[] =
 #define TEXT_COLUMN 21
 
 char *lsph_dem2bnd_cli_help(void) {
-  lsph_text t = {0};
-  lsph_text_printf(&t, "%s", intro);
-  lsph_cli_help_lines(&t, opts, NOPTS, TEXT_COLUMN, 1);
-  lsph_text_printf(&t, "%s", outro);
-  if (t.failed) {
-    lsph_text_free(&t);
-    return NULL;
-  }
-  return t.s;
+  return lsph_cli_help(intro, opts, NOPTS, TEXT_COLUMN, 1, outro);
 }
 
 char *lsph_dem2bnd_cli_list(void) {

@@ -11,13 +11,10 @@
 
 static int parse(lsph_case_cli *c, lsph_error *e, ...) {
   static char *argv[64];
-  int argc = 0;
-  argv[argc++] = "lsph-case";
   va_list ap;
   va_start(ap, e);
-  for (char *w; argc < 63 && (w = va_arg(ap, char *));) argv[argc++] = w;
+  int argc = test_argv(argv, 64, "lsph-case", ap);
   va_end(ap);
-  argv[argc] = NULL;
   memset(e, 0, sizeof *e);
   return lsph_case_cli_parse(argc, argv, c, e);
 }

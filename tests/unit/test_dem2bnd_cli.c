@@ -16,13 +16,10 @@ static char *argv_[64];
 
 /* parse a command line given as words; returns the status */
 static int parse(lsph_dem2bnd_cli *c, lsph_error *e, ...) {
-  int argc = 0;
-  argv_[argc++] = "lsph-dem2bnd";
   va_list ap;
   va_start(ap, e);
-  for (char *w; argc < 63 && (w = va_arg(ap, char *));) argv_[argc++] = w;
+  int argc = test_argv(argv_, 64, "lsph-dem2bnd", ap);
   va_end(ap);
-  argv_[argc] = NULL;
   memset(e, 0, sizeof *e);
   return lsph_dem2bnd_cli_parse(argc, argv_, c, e);
 }

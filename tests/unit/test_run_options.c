@@ -13,13 +13,11 @@
 
 /* parse a command line given as words; returns the status */
 static int parse(lsph_run_options *o, lsph_error *e, ...) {
-  char *argv[64] = {"lsph-run"};
-  int argc = 1;
+  static char *argv[64];
   va_list ap;
   va_start(ap, e);
-  for (char *w; argc < 63 && (w = va_arg(ap, char *));) argv[argc++] = w;
+  int argc = test_argv(argv, 64, "lsph-run", ap);
   va_end(ap);
-  argv[argc] = NULL;
   memset(e, 0, sizeof *e);
   return lsph_run_options_parse(argc, argv, o, e);
 }

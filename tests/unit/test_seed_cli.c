@@ -16,13 +16,10 @@ static char shuicheng[1024];
 /* parse a command line given as words; returns the status */
 static int parse(lsph_seed_cli *c, lsph_error *e, ...) {
   static char *argv[64];
-  int argc = 0;
-  argv[argc++] = "lsph-seed";
   va_list ap;
   va_start(ap, e);
-  for (char *w; argc < 63 && (w = va_arg(ap, char *));) argv[argc++] = w;
+  int argc = test_argv(argv, 64, "lsph-seed", ap);
   va_end(ap);
-  argv[argc] = NULL;
   memset(e, 0, sizeof *e);
   return lsph_seed_cli_parse(argc, argv, c, e);
 }

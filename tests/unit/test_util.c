@@ -61,3 +61,11 @@ int test_write_dem(const char *path, int nx, int ny, const double gt[6],
   GDALClose(ds);
   return bad ? -1 : 0;
 }
+
+int test_argv(char **argv, int max, const char *program, va_list ap) {
+  int argc = 0;
+  argv[argc++] = (char *)program;
+  for (char *w; argc < max - 1 && (w = va_arg(ap, char *));) argv[argc++] = w;
+  argv[argc] = NULL;
+  return argc;
+}

@@ -4,6 +4,7 @@
 #define LSPH_TEST_UTIL_H
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 
 extern int test_failures;
@@ -29,6 +30,11 @@ extern int test_checks;
 
 /* Print "name: N passed, N failed" and return the exit status. */
 int test_summary(const char *name);
+
+/* A command line for a parser under test: argv[0] = program, then the
+ * words of ap up to a NULL (at most max - 2 of them), argv[argc] = NULL;
+ * returns argc. */
+int test_argv(char **argv, int max, const char *program, va_list ap);
 
 /* A fresh temporary directory (removed by the caller or left in /tmp). */
 const char *test_tmpdir(void);

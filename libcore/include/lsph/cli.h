@@ -60,6 +60,10 @@ char *lsph_cli_list(const lsph_cli_option *o, size_t n);
  * the column too. */
 void lsph_cli_help_lines(lsph_text *t, const lsph_cli_option *o, size_t n, int column,
                          int indent);
+/* A whole --help: intro, the option lines (lsph_cli_help_lines), outro.
+ * NULL when out of memory; the caller frees it. */
+char *lsph_cli_help(const char *intro, const lsph_cli_option *o, size_t n, int column,
+                    int indent, const char *outro);
 
 #ifdef __cplusplus
 }

@@ -26,6 +26,10 @@ void lsph_text_printf(lsph_text *t, const char *fmt, ...) __attribute__((format(
 /* Free t's buffer and empty it. */
 void lsph_text_free(lsph_text *t);
 
+/* t's text, handed to the caller to free; NULL, with t freed, when a write
+ * failed (or nothing was written). */
+char *lsph_text_take(lsph_text *t);
+
 /* v as %g without the exponent's '+' and leading zeros (1e-9, 1e12; inf,
  * -inf), into out: how option ranges and defaults are written. */
 void lsph_text_g(double v, char *out, size_t size);
