@@ -271,6 +271,22 @@ static int union_grid(ensemble *x, lsph_error *e) {
   return x->u.crs_wkt ? LSPH_OK : lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", x->dir);
 }
 
+/* A copy of the union grid's probabilities as raster k, for its map. */
+static int keep_map(ensemble *x, int k, lsph_error *e) {
+  const lsph_grid *u = &x->u;
+  lsph_grid *keep = &x->prob[k];
+  x->nprob = k + 1;
+  int bad = lsph_grid_alloc(keep, u->nx, u->ny);
+  if (!bad) {
+    free(keep->crs_wkt);
+    bad = !(keep->crs_wkt = strdup(u->crs_wkt));
+  }
+  if (bad) return lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", x->dir);
+  memcpy(keep->gt, u->gt, sizeof u->gt);
+  memcpy(keep->z, u->z, (size_t)u->nx * (size_t)u->ny * sizeof *u->z);
+  return LSPH_OK;
+}
+
 /* One probability raster per (quantity, threshold), the reach first. */
 static int write_rasters(ensemble *x, const char *tmpdir, lsph_error *e) {
   const lsph_study *s = &x->s;
@@ -315,19 +331,7 @@ static int write_rasters(ensemble *x, const char *tmpdir, lsph_error *e) {
                q == 0 ? "maximum flow depth" : q == 1 ? "maximum speed" : "maximum pressure",
                "at a cell", sthr, unit);
     snprintf(x->prob_name[k], sizeof x->prob_name[k], "%s", name);
-    lsph_grid *keep = &x->prob[k];
-    x->nprob = k + 1;
-    int bad = lsph_grid_alloc(keep, u->nx, u->ny);
-    if (!bad) {
-      free(keep->crs_wkt);
-      bad = !(keep->crs_wkt = strdup(u->crs_wkt));
-    }
-    if (bad) {
-      st = lsph_fail(e, LSPH_ENOMEM, "%s: out of memory", x->dir);
-      break;
-    }
-    memcpy(keep->gt, u->gt, sizeof u->gt);
-    memcpy(keep->z, u->z, nc * sizeof *u->z);
+    if (x->keep_maps && (st = keep_map(x, k, e))) break;
     snprintf(p, sizeof p, "%s/%s.tif", tmpdir, name);
     st = lsph_gis_write_geotiff(p, u, desc, "1", e);
     const char *kv[] = {"LSPH_QUANTITY", q_name[q], "LSPH_THRESHOLD", sthr,
@@ -445,7 +449,7 @@ done:
 int lsph_ensemble_products(const lsph_products_options *o, lsph_products_result *res,
                            const lsph_log *lg, lsph_error *e) {
   memset(res, 0, sizeof *res);
-  ensemble x = {.dir = o->dir, .res = res};
+  ensemble x = {.dir = o->dir, .res = res, .keep_maps = o->plot != NULL};
   char p[LSPH_PATH_LEN + 32], out[LSPH_PATH_LEN + 32], tmpdir[LSPH_PATH_LEN + 48];
   snprintf(p, sizeof p, "%s/study.toml", o->dir);
   if (access(p, F_OK))

@@ -37,7 +37,8 @@ typedef struct ensemble {
   long *off;        /* per member: its column and row offsets in the union */
   lsph_grid u;      /* the union grid */
   lsph_products_result *res;
-  int nprob;        /* the probability rasters, the reach first */
+  int keep_maps;    /* 1: keep a copy of each probability raster for its map */
+  int nprob;        /* the probability rasters kept, the reach first */
   lsph_grid prob[1 + 3 * LSPH_ENSEMBLE_MAX_THRESHOLDS];
   char prob_name[1 + 3 * LSPH_ENSEMBLE_MAX_THRESHOLDS][96];
   char prob_what[1 + 3 * LSPH_ENSEMBLE_MAX_THRESHOLDS][160];
