@@ -44,20 +44,11 @@ done
 [[ $T =~ ^[0-9]*\.?[0-9]+$ ]] || usage
 
 # --- set-up: lsph (scripts/setup.sh), PySPH and the measuring tools
-scripts/setup.sh
-bin=${LSPH_BUILD:-build}/tools
 py=/usr/bin/python3
-need=()
-[ -x "$py" ] && "$py" -c 'import pysph' 2>/dev/null || need+=(python3-pysph)
-if [ ${#need[@]} -gt 0 ]; then
-  if [ "$(id -u)" -eq 0 ]; then sudo=""
-  elif command -v sudo >/dev/null; then sudo="sudo"
-  else die "missing packages: ${need[*]} (run as root or install sudo)"
-  fi
-  say "installing ${need[*]}"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >&2
-fi
+extra=""
+[ -x "$py" ] && "$py" -c 'import pysph' 2>/dev/null || extra=python3-pysph
+LSPH_SETUP_EXTRA="$extra" scripts/setup.sh
+bin=${LSPH_BUILD:-build}/tools
 "$py" -c 'import pysph' || die "PySPH does not import with $py"
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 

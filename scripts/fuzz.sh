@@ -45,15 +45,10 @@ fuzzer_ok() {
     printf 'int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return 0; }\n' |
       clang -fsanitize=fuzzer -x c - -o /dev/null 2>/dev/null
 }
-if ! fuzzer_ok; then
-  if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
-  say "installing clang and its libFuzzer runtime"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-    clang libclang-rt-dev >&2
-fi
+extra=""
+fuzzer_ok || extra="clang libclang-rt-dev"
 # the normal build makes the seed inputs
-scripts/setup.sh
+LSPH_SETUP_EXTRA="$extra" scripts/setup.sh
 build=${LSPH_BUILD:-build}
 
 mkdir -p "$out/obj" "$out/crashes"

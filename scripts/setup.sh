@@ -4,7 +4,11 @@
 # and build. Every other script calls this first; it is quick when all is done.
 #
 #   scripts/setup.sh            (LSPH_BUILD=DIR to build elsewhere;
-#                                LSPH_SETUP_SLURM=1 adds Slurm and munge)
+#                                LSPH_SETUP_SLURM=1 adds Slurm and munge;
+#                                LSPH_SETUP_EXTRA="PKG ..." the packages a
+#                                script needs beyond these: the fuzzer, the
+#                                benchmark's PySPH, the clients' QGIS and
+#                                ParaView)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${LSPH_BUILD:-build}
@@ -25,6 +29,8 @@ packages=(
 if [ "${LSPH_SETUP_SLURM:-0}" = 1 ]; then
   packages+=(slurmctld slurmd slurm-client munge)
 fi
+# shellcheck disable=SC2206 # a list of package names, word by word
+[ -z "${LSPH_SETUP_EXTRA:-}" ] || packages+=(${LSPH_SETUP_EXTRA})
 
 missing=()
 for p in "${packages[@]}"; do

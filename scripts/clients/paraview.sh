@@ -33,19 +33,10 @@ say() { printf 'paraview: %s\n' "$*" >&2; }
 need=()
 command -v pvpython >/dev/null || need+=(paraview python3-paraview)
 [ -n "${DISPLAY:-}" ] || command -v xvfb-run >/dev/null || need+=(xvfb xauth)
-if [ ${#need[@]} -gt 0 ]; then
-  if [ "$(id -u)" -eq 0 ]; then sudo=""
-  elif command -v sudo >/dev/null; then sudo="sudo"
-  else say "missing: ${need[*]} (apt-get install ${need[*]} as root)"; exit 1
-  fi
-  say "installing ${need[*]} (ParaView: about 1 GB)"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-    "${need[@]}" >&2
-fi
+# ParaView: about 1 GB
+LSPH_SETUP_EXTRA="${need[*]}" scripts/setup.sh
 pv=(pvpython --force-offscreen-rendering)
 [ -n "${DISPLAY:-}" ] || pv=(xvfb-run -a -s "-screen 0 1600x1200x24" "${pv[@]}")
-scripts/setup.sh
 bin=$(cd "${LSPH_BUILD:-build}" && pwd)/tools
 src=$(pwd)
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}

@@ -33,17 +33,9 @@ if [ ! -d "$study/rasters" ] || [ ! -f "$study/deposit.geojson" ]; then
   exit 1
 fi
 
-if ! /usr/bin/python3 -c 'import qgis.core' 2>/dev/null; then
-  if [ "$(id -u)" -eq 0 ]; then sudo=""
-  elif command -v sudo >/dev/null; then sudo="sudo"
-  else say "PyQGIS is missing (apt-get install qgis python3-qgis as root)"; exit 1
-  fi
-  say "installing QGIS (qgis, python3-qgis: about 600 MB)"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-    qgis python3-qgis >&2
-fi
-scripts/setup.sh
+extra=""
+/usr/bin/python3 -c 'import qgis.core' 2>/dev/null || extra="qgis python3-qgis" # about 600 MB
+LSPH_SETUP_EXTRA="$extra" scripts/setup.sh
 bin=${LSPH_BUILD:-build}/tools
 # shellcheck source=data/scene.env
 . data/scene.env
