@@ -48,17 +48,10 @@ static const char *component(int n, int k) {
   return n == 3 ? xyz[k] : t[k];
 }
 
-/* Written by files before the column was kept: read when present. */
-static int optional_column(int group, const char *name) {
-  return (group == SPH_CK_LAGGED && !strcmp(name, "wall_kind")) ||
-         (group == SPH_CK_STATE && (!strcmp(name, "plastic_volume_strain") ||
-                                    !strcmp(name, "plastic_shear_strain"))); /* 0 before them */
-}
-
 /* One field's columns: write (dir 0) or read (dir 1). */
-static int field_columns(int dir, lsph_file *f, int group, const char *path, const char *col,
-                         int n, double **arrays, size_t count, const char *units,
-                         const char *desc, lsph_error *e) {
+static int field_columns(int dir, lsph_file *f, int group, int since, const char *path,
+                         const char *col, int n, double **arrays, size_t count,
+                         const char *units, const char *desc, lsph_error *e) {
   char name[64], d[256];
   snprintf(d, sizeof d, "%s; %s", desc, group_note(group));
   for (int k = 0; k < n; k++) {
@@ -70,7 +63,7 @@ static int field_columns(int dir, lsph_file *f, int group, const char *path, con
     else {
       char full[128];
       snprintf(full, sizeof full, "%s/%s", path, name);
-      if (optional_column(group, name) && !lsph_file_has(f, full)) continue;
+      if (since && !lsph_file_has(f, full)) continue; /* written before the column */
       rc = read_column(f, path, name, count, arrays[k], e);
     }
     if (rc) return rc;
@@ -86,13 +79,14 @@ static int group_columns(int dir, const lsph_sim *s, int group, lsph_file *f, co
   _Static_assert(!(ck) || sizeof(type) == sizeof(double), "a checkpoint column is of doubles"); \
   if (!rc && ((ck) & group) && (model == SPH_ALL || s->plastic)) {                              \
     double *a[1] = {(double *)(void *)fl->name};                                                \
-    rc = field_columns(dir, f, group, path, col, 1, a, fl->n, units, desc, e);                  \
+    rc = field_columns(dir, f, group, (ck) & SPH_CK_SINCE, path, col, 1, a, fl->n, units,   \
+                       desc, e);                                                              \
   }
 #define CK_VECTOR(type, name, n_, model, kept, ck, col, units, desc)                            \
   _Static_assert(!(ck) || sizeof(type) == sizeof(double), "a checkpoint column is of doubles"); \
   if (!rc && ((ck) & group) && (model == SPH_ALL || s->plastic))                                \
-    rc = field_columns(dir, f, group, path, col, n_, (double **)(void *)fl->name, fl->n, units, \
-                       desc, e);
+    rc = field_columns(dir, f, group, (ck) & SPH_CK_SINCE, path, col, n_,                   \
+                       (double **)(void *)fl->name, fl->n, units, desc, e);
   SPH_FLUID_SCALARS(CK_SCALAR)
   SPH_FLUID_VECTORS(CK_VECTOR)
 #undef CK_SCALAR

@@ -20,7 +20,8 @@
  *   checkpoint  the checkpoint groups that keep it (bits; double fields
  *               only): SPH_CK_STATE (/run/checkpoint), SPH_CK_LAGGED
  *               (/lagged, with pec), SPH_CK_REST (/rest, with the rest
- *               economy)
+ *               economy); with SPH_CK_SINCE, a column added after
+ *               checkpoints were written: read when present, else left 0
  *   column      the checkpoint column's name ("" when not kept); a vector's
  *               components are column_x.. or column_xx..
  *   units       SI units of one value ("1" for a number)
@@ -34,7 +35,7 @@
 
 enum { SPH_ALL = 0, SPH_PLASTIC = 1 };
 enum { SPH_FRESH = 0, SPH_KEPT = 1 };
-enum { SPH_CK_STATE = 1, SPH_CK_LAGGED = 2, SPH_CK_REST = 4 };
+enum { SPH_CK_STATE = 1, SPH_CK_LAGGED = 2, SPH_CK_REST = 4, SPH_CK_SINCE = 8 };
 
 #define SPH_FLUID_SCALARS(X)                                                                       \
   /* the state */                                                                                  \
@@ -67,7 +68,7 @@ enum { SPH_CK_STATE = 1, SPH_CK_LAGGED = 2, SPH_CK_REST = 4 };
   X(double, gdot, 1, SPH_ALL, SPH_KEPT, SPH_CK_REST, "gdot", "1/s", "shear rate")                  \
   X(double, wall_gap, 1, SPH_ALL, SPH_KEPT, SPH_CK_LAGGED | SPH_CK_REST, "wall_gap", "m",          \
     "signed distance to the nearest surface boundary particle")                                    \
-  X(double, wall_kind, 1, SPH_ALL, SPH_KEPT, SPH_CK_LAGGED, "wall_kind", "1",                      \
+  X(double, wall_kind, 1, SPH_ALL, SPH_KEPT, SPH_CK_LAGGED | SPH_CK_SINCE, "wall_kind", "1",       \
     "kind of the nearest surface boundary particle (enum lsph_boundary_kind)")                     \
   X(double, near2, 1, SPH_ALL, SPH_KEPT, SPH_CK_LAGGED | SPH_CK_REST, "near2", "m^2",              \
     "squared distance to the nearest fluid neighbour")                                             \
@@ -89,9 +90,11 @@ enum { SPH_CK_STATE = 1, SPH_CK_LAGGED = 2, SPH_CK_REST = 4 };
     "scale of the tangential wall-stress force (friction bound)")                                  \
   /* the elasto-plastic model's dilation (plasticity.h): the reference                             \
    * density of the EOS is rho0 exp(-evp) */                                                       \
-  X(double, evp, 1, SPH_PLASTIC, SPH_KEPT, SPH_CK_STATE, "plastic_volume_strain", "1",             \
+  X(double, evp, 1, SPH_PLASTIC, SPH_KEPT, SPH_CK_STATE | SPH_CK_SINCE,                            \
+    "plastic_volume_strain", "1",                                                                  \
     "plastic volumetric strain, dilation positive (elasto-plastic, psi > 0)")                      \
-  X(double, gp, 1, SPH_PLASTIC, SPH_KEPT, SPH_CK_STATE, "plastic_shear_strain", "1",               \
+  X(double, gp, 1, SPH_PLASTIC, SPH_KEPT, SPH_CK_STATE | SPH_CK_SINCE,                             \
+    "plastic_shear_strain", "1",                                                                   \
     "accumulated plastic shear strain (elasto-plastic)")
 
 #define SPH_FLUID_VECTORS(X)                                                                       \

@@ -15,6 +15,9 @@
 #    K = rho0 c0^2 = 3.9e5 Pa);
 #  - with psi = 0 (the default) no particle dilates (evp = 0 exactly) and the
 #    plastic shear strain is still recorded;
+#  - a run file written before the plastic strains were kept (its
+#    checkpoint's plastic_shear_strain and plastic_volume_strain removed)
+#    resumes, from zero strains;
 #  - a dilatancy angle above the friction angle, and a limit outside
 #    [0, 1], are refused with one line naming the value.
 set -u
@@ -59,6 +62,16 @@ for psi in 0 30; do
   rc=$?
   check "psi = $psi: $(echo "$out" | tail -1)" '[ $rc -eq 0 ]'
 done
+"$RUN" "$T/col30.h5" -q -j 1 --rheology elastoplastic --max-steps 20 -o "$T/old.h5" &&
+  "$PY" -c '
+import sys, h5py
+with h5py.File(sys.argv[1], "r+") as h:
+    for k in ("plastic_shear_strain", "plastic_volume_strain"):
+        del h["run/checkpoint/" + k]' "$T/old.h5" || fail=1
+"$RUN" --resume "$T/old.h5" -q -j 1 --max-steps 40 -o "$T/resumed.h5" 2> "$T/resume.err"
+rc=$?
+check "a checkpoint without the plastic strains resumes (exit $rc$( [ -s "$T/resume.err" ] && echo ": $(head -1 "$T/resume.err")"))" \
+  '[ $rc -eq 0 ] && "$PY" -c "import sys, h5py, numpy as np; g = h5py.File(sys.argv[1])[\"run/final/plastic_shear_strain\"][:]; sys.exit(not (np.isfinite(g).all() and (g >= 0).all()))" "$T/resumed.h5"'
 "$CASE" column --column 0.1 --aspect 2 --friction-angle 30 --dilatancy-angle 35 -o "$T/bad.h5" \
   2> "$T/bad1.err"
 rc=$?
