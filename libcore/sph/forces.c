@@ -3,8 +3,7 @@
  * neighbour lists of the evaluation (pairs.h):
  *  1. pressure from the Tait EOS (eq 11), and the per-particle factors of
  *     the pair sums (volume, p/rho^2, sound speed);
- *  2. the kernel gradients of the fluid's pairs at the current positions
- *     (stored in the lists for pass 3), velocity gradient (fluid + friction
+ *  2. velocity gradient (fluid + friction
  *     walls with the Adami no-slip
  *     velocity), strain rate, effective viscosity, viscous stress
  *     tau = 2 mu_eff D' (D' the deviatoric strain rate), the renormalised
@@ -19,7 +18,9 @@
  * With the elasto-plastic model pass 2 also gives the stress rate (the
  * Jaumann rate from the velocity gradient's symmetric and antisymmetric
  * parts, gradient_sums.h) that integrate.c moves the stress state with.
- * The pair loops over fluid neighbours (both passes) and over boundary
+ * Both passes take a pair's kernel factor F = (dW/dr)/r from the current
+ * positions, by one function (chunk_factors): the lists hold no per-pair
+ * values. The pair loops over fluid neighbours (both passes) and over boundary
  * neighbours (pass 2) are SIMD loops; the rates' boundary loop is scalar (a
  * SIMD form of it was no faster: its short lists' loads bound it;
  * docs/performance.md). */
@@ -161,6 +162,34 @@ static inline double keep(double x, uint64_t mask) {
   return x;
 }
 
+/* The kernel factors F = (dW/dr)/r of a chunk of cn entries of a fluid
+ * particle's list at (xi, yi, zi), into F[]: the neighbours' positions in
+ * the chunk's buffers (x[t], y[t], z[t]), or gathered by index from the
+ * boundary's arrays (j[t]: x[j[t]]..); 0 for the entries from `valid` on
+ * (the pads) and beyond the support. The lists keep no per-pair values
+ * (pairs.h): both passes take a pair's F from here, in a loop of its own,
+ * so that both have the same F to the last bit (computed inside each
+ * pass's sums, it is folded into their terms differently). */
+SPH_INLINE void chunk_factors(const sph_kernel *k, const int kernel, double xi, double yi,
+                              double zi, const double *x, const double *y, const double *z,
+                              int64_t valid, int cn, double F[CHUNK]) {
+#pragma omp simd
+  for (int64_t t = 0; t < cn; t++) {
+    const double dx = xi - x[t], dy = yi - y[t], dz = zi - z[t];
+    F[t] = t < valid ? sph_kernel_f_r2(k, kernel, dx * dx + dy * dy + dz * dz) : 0.0;
+  }
+}
+SPH_INLINE void chunk_factors_gather(const sph_kernel *k, const int kernel, double xi, double yi,
+                                     double zi, const double *x, const double *y,
+                                     const double *z, const uint64_t *j, int64_t valid, int cn,
+                                     double F[CHUNK]) {
+#pragma omp simd
+  for (int64_t t = 0; t < cn; t++) {
+    const double dx = xi - x[j[t]], dy = yi - y[j[t]], dz = zi - z[j[t]];
+    F[t] = t < valid ? sph_kernel_f_r2(k, kernel, dx * dx + dy * dy + dz * dz) : 0.0;
+  }
+}
+
 #define GRADIENT_SPIN 0
 #include "gradient_sums.h"
 #undef GRADIENT_SPIN
@@ -200,14 +229,12 @@ static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M
 #undef GRADIENT_CASE
 }
 
-/* The boundary list of fluid particle a (its indices, and the kernel
- * factors the gradient pass stores), fetched while the fluid sums of the
+/* The boundary list of fluid particle a (its indices), fetched while the fluid sums of the
  * particles before it run: taken after the fluid sums, the short rows far
  * apart are cache misses the hardware prefetcher does not foresee. */
 SPH_PREFETCH_INLINE void prefetch_boundary_list(const sph_pairs *P, size_t a) {
   const int n = P->fb_n[a];
   sph_pairs_prefetch(P->fb_j + a * (size_t)P->slots_fb, n * sizeof *P->fb_j, 0);
-  sph_pairs_prefetch(P->fb_f + a * (size_t)P->slots_fb, sph_pairs_padded(n) * sizeof *P->fb_f, 1);
 }
 
 void sph_fluid_gradients(lsph_sim *s) {
@@ -334,13 +361,14 @@ static inline void coulomb_bound(double tan_phi_b, const double wp[3], const dou
 /* The fluid neighbours' sums of the rates pass of fluid particle i: the
  * continuity rate with the delta-SPH term (delta: its form) and the
  * acceleration (visc: 0 none, 1 the viscous stress, 2 Morris's form), over
- * the padded list with the kernel factors of the gradient pass (a pad has
+ * the padded list with the kernel factors of chunk_factors (a pad has
  * F = 0), in chunks whose neighbours' values are first transposed from
  * pack_r into contiguous buffers. */
-SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int delta, const int visc,
-                                 double *drho_out, double acc_out[3]) {
+SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int kernel, const int delta,
+                                 const int visc, double *drho_out, double acc_out[3]) {
   const sph_fluid_state *f = &s->f;
   const sph_pairs *P = &s->pairs;
+  const sph_kernel kc = s->k, *k = &kc; /* a copy: no store in the loops can alias it */
   const double h = s->k.h, h2 = h * h, h2v = 0.01 * h2;
   const double alpha = s->c.alpha_pi, beta = s->c.beta_pi;
   const double dcoef = s->c.delta_xi * h * s->c0, deps = s->c.delta_eps * h2;
@@ -354,8 +382,8 @@ SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int delta, c
                gi2 = delta == LSPH_DELTA_MARRONE ? f->grho[2][i] : 0.0;
   double drho = 0.0, ax = 0.0, ay = 0.0, az = 0.0;
   const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
-  const double *fF = P->ff_f + i * (size_t)P->slots_ff;
-  const int eff = sph_pairs_padded(P->ff_n[i]);
+  const int nff = P->ff_n[i], eff = sph_pairs_padded(nff);
+  const int64_t nff64 = nff;
   const double *pack = P->pack_r;
   for (int c0 = 0; c0 < eff; c0 += CHUNK) {
     const int cn = eff - c0 < CHUNK ? eff - c0 : CHUNK;
@@ -367,10 +395,11 @@ SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int delta, c
       load_block(pack + 8, 24, fj + c0 + t, nc, t);
       if (visc == 1 || visc == 3) load_block(pack + 16, 24, fj + c0 + t, nt, t);
     }
-    const double *Fc = fF + c0;
+    double nF[CHUNK] __attribute__((aligned(64)));
+    chunk_factors(k, kernel, xi, yi, zi, na[0], na[1], na[2], nff64 - c0, cn, nF);
 #pragma omp simd reduction(+ : drho, ax, ay, az)
     for (int64_t t = 0; t < cn; t++) { /* 64-bit: no 32-bit lanes in the loop */
-      const double F = Fc[t];
+      const double F = nF[t];
       const uint64_t in = lane_mask(F != 0.0); /* 0: a pair of the skin or a pad */
       const double dx = xi - na[0][t], dy = yi - na[1][t], dz = zi - na[2][t];
       const double r2 = dx * dx + dy * dy + dz * dz;
@@ -415,28 +444,34 @@ SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int delta, c
  * constants. */
 static void rates_fluid_sums_of_run(const lsph_sim *s, size_t i, int viscous, double *drho,
                                     double acc[3]) {
+  const int wendland = s->k.type == LSPH_KERNEL_WENDLAND;
   const int form = s->c.delta_form;
   const int visc = s->plastic                                 ? 3
                    : !viscous                                  ? 0
                    : s->c.viscous_form == LSPH_VISCOUS_MORRIS ? 2
                                                                : 1;
-#define RATES_CASE(D, V)                          \
-  if (form == (D) && visc == (V)) {               \
-    rates_fluid_sums(s, i, (D), (V), drho, acc); \
-    return;                                       \
+#define RATES_CASE(W, D, V)                                                            \
+  if (wendland == (W) && form == (D) && visc == (V)) {                                 \
+    rates_fluid_sums(s, i, (W) ? LSPH_KERNEL_WENDLAND : LSPH_KERNEL_CUBIC, (D), (V), drho, \
+                     acc);                                                             \
+    return;                                                                            \
   }
-  RATES_CASE(LSPH_DELTA_MARRONE, 1)
-  RATES_CASE(LSPH_DELTA_MARRONE, 2)
-  RATES_CASE(LSPH_DELTA_MARRONE, 0)
-  RATES_CASE(LSPH_DELTA_PLAIN, 1)
-  RATES_CASE(LSPH_DELTA_PLAIN, 2)
-  RATES_CASE(LSPH_DELTA_PLAIN, 0)
-  RATES_CASE(LSPH_DELTA_NONE, 1)
-  RATES_CASE(LSPH_DELTA_NONE, 2)
-  RATES_CASE(LSPH_DELTA_NONE, 0)
-  RATES_CASE(LSPH_DELTA_MARRONE, 3)
-  RATES_CASE(LSPH_DELTA_PLAIN, 3)
-  RATES_CASE(LSPH_DELTA_NONE, 3)
+#define RATES_CASES(W)              \
+  RATES_CASE(W, LSPH_DELTA_MARRONE, 1) \
+  RATES_CASE(W, LSPH_DELTA_MARRONE, 2) \
+  RATES_CASE(W, LSPH_DELTA_MARRONE, 0) \
+  RATES_CASE(W, LSPH_DELTA_PLAIN, 1)   \
+  RATES_CASE(W, LSPH_DELTA_PLAIN, 2)   \
+  RATES_CASE(W, LSPH_DELTA_PLAIN, 0)   \
+  RATES_CASE(W, LSPH_DELTA_NONE, 1)    \
+  RATES_CASE(W, LSPH_DELTA_NONE, 2)    \
+  RATES_CASE(W, LSPH_DELTA_NONE, 0)    \
+  RATES_CASE(W, LSPH_DELTA_MARRONE, 3) \
+  RATES_CASE(W, LSPH_DELTA_PLAIN, 3)   \
+  RATES_CASE(W, LSPH_DELTA_NONE, 3)
+  RATES_CASES(0)
+  RATES_CASES(1)
+#undef RATES_CASES
 #undef RATES_CASE
 }
 
@@ -453,6 +488,8 @@ void sph_fluid_rates(lsph_sim *s) {
   const double grav = s->gravity;
   const int viscous = s->viscous;
   const int plastic = s->plastic;
+  const sph_kernel kc = s->k;
+  const int wendland = kc.type == LSPH_KERNEL_WENDLAND;
   /* sph_wall_av_slip of the two friction flags (viscosity.h) */
   const int av_slip[2] = {sph_wall_av_slip(wall_shear, 0, plastic),
                           sph_wall_av_slip(wall_shear, 1, plastic)};
@@ -490,63 +527,78 @@ void sph_fluid_rates(lsph_sim *s) {
     double gap_kind = LSPH_BND_TERRAIN;
     rates_fluid_sums_of_run(s, i, viscous, &drho, acc);
     const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
-    const double *bF = P->fb_f + i * (size_t)P->slots_fb;
-    for (int n = 0, nn = P->fb_n[i]; n < nn; n++) {
-      size_t j = bj[n];
-      double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
-      double F = bF[n];
-      if (F == 0.0) continue; /* a pair of the lists' skin */
-      double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-      if (b->layer[j] == 0 && r2 < best_r2) {
-        best_r2 = r2;
-        gap = dx[0] * b->nx[j] + dx[1] * b->ny[j] + dx[2] * b->nz[j];
-        gap_kind = b->kind[j];
-      }
-      double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
-      double rb = b->rho[j], mb = b->rho0[j] * b->vol[j];
-      drho += mb * (vi[0] * gw[0] + vi[1] * gw[1] + vi[2] * gw[2]);
-      double vr = sph_wall_approach(vi, dx, b->nx[j], b->ny[j], b->nz[j], av_slip[b->friction[j] != 0]);
-      double Pib = vr < 0.0 ? sph_artificial_viscosity(
-                                  alpha, beta, h, h2, vr, r2,
-                                  0.5 * (ci + sph_eos_sound(rb, b->rho0[j], c0)), 0.5 * (ri + rb))
-                            : 0.0;
-      double coef = mb * (Pi + b->p[j] / (rb * rb) + Pib);
-      const double a0[3] = {acc[0], acc[1], acc[2]};
-      acc[0] -= coef * gw[0];
-      acc[1] -= coef * gw[1];
-      acc[2] -= coef * gw[2];
-      if (plastic) {
-        /* the pressure part and the normals, for the friction bound: as the
-         * change of acc, so that the compiler shares no product with it
-         * (a shared coef * gw would no longer be fused into acc's update,
-         * and the other models' sums would change in their last bits) */
-        for (int d = 0; d < 3; d++) wp[d] += acc[d] - a0[d];
-        wn[0] -= b->nx[j] * F, wn[1] -= b->ny[j] * F, wn[2] -= b->nz[j] * F;
-      }
-      if (plastic && wall_shear && b->friction[j]) {
-        /* the elasto-plastic model: its damping viscosity (Morris's form)
-         * and the stress, the shear that the friction boundary bounds
-         * (coulomb_bound) */
-        double cm = mb * 2.0 * mui / (ri * rb) * r2 * F / (r2 + 0.01 * h2);
-        double S[T_N], o[3];
-        for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] / (rb * rb);
-        tensor_dot(S, gw, o);
-        const double bv[3] = {b->vx[j], b->vy[j], b->vz[j]};
-        for (int d = 0; d < 3; d++) ws[d] += mb * o[d] + cm * (vi[d] - bv[d]);
-      } else if (viscous && morris && wall_shear && b->friction[j]) {
-        /* the wall moves at the Adami no-slip velocity and takes mu_i */
-        double cm = mb * 2.0 * mui / (ri * rb) * r2 * F / (r2 + 0.01 * h2);
-        acc[0] += cm * (vi[0] - b->vx[j]);
-        acc[1] += cm * (vi[1] - b->vy[j]);
-        acc[2] += cm * (vi[2] - b->vz[j]);
-      } else if (viscous && wall_shear && b->friction[j]) {
-        double S[T_N], o[3];
-        double irb2 = 1.0 / (rb * rb);
-        for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] * irb2;
-        tensor_dot(S, gw, o);
-        acc[0] += mb * o[0];
-        acc[1] += mb * o[1];
-        acc[2] += mb * o[2];
+    const int nfb = P->fb_n[i], efb = sph_pairs_padded(nfb);
+    for (int b0 = 0; b0 < efb; b0 += CHUNK) {
+      /* the kernel factors as the gradient pass has them: the same chunks of
+       * the padded list */
+      const int cn = efb - b0 < CHUNK ? efb - b0 : CHUNK;
+      uint64_t jj[CHUNK];
+      double nF[CHUNK] __attribute__((aligned(64)));
+      for (int t = 0; t < cn; t++) jj[t] = bj[b0 + t];
+      if (wendland)
+        chunk_factors_gather(&kc, LSPH_KERNEL_WENDLAND, xi, yi, zi, b->x, b->y, b->z, jj, nfb - b0,
+                             cn, nF);
+      else
+        chunk_factors_gather(&kc, LSPH_KERNEL_CUBIC, xi, yi, zi, b->x, b->y, b->z, jj, nfb - b0, cn,
+                             nF);
+      for (int t = 0, tn = nfb - b0 < cn ? nfb - b0 : cn; t < tn; t++) {
+        size_t j = jj[t];
+        double dx[3] = {xi - b->x[j], yi - b->y[j], zi - b->z[j]};
+        double F = nF[t];
+        if (F == 0.0) continue; /* a pair of the lists' skin */
+        double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+        if (b->layer[j] == 0 && r2 < best_r2) {
+          best_r2 = r2;
+          gap = dx[0] * b->nx[j] + dx[1] * b->ny[j] + dx[2] * b->nz[j];
+          gap_kind = b->kind[j];
+        }
+        double gw[3] = {dx[0] * F, dx[1] * F, dx[2] * F};
+        double rb = b->rho[j], mb = b->rho0[j] * b->vol[j];
+        drho += mb * (vi[0] * gw[0] + vi[1] * gw[1] + vi[2] * gw[2]);
+        double vr = sph_wall_approach(vi, dx, b->nx[j], b->ny[j], b->nz[j],
+                                      av_slip[b->friction[j] != 0]);
+        double Pib = vr < 0.0 ? sph_artificial_viscosity(
+                                    alpha, beta, h, h2, vr, r2,
+                                    0.5 * (ci + sph_eos_sound(rb, b->rho0[j], c0)), 0.5 * (ri + rb))
+                              : 0.0;
+        double coef = mb * (Pi + b->p[j] / (rb * rb) + Pib);
+        const double a0[3] = {acc[0], acc[1], acc[2]};
+        acc[0] -= coef * gw[0];
+        acc[1] -= coef * gw[1];
+        acc[2] -= coef * gw[2];
+        if (plastic) {
+          /* the pressure part and the normals, for the friction bound: as the
+           * change of acc, so that the compiler shares no product with it
+           * (a shared coef * gw would no longer be fused into acc's update,
+           * and the other models' sums would change in their last bits) */
+          for (int d = 0; d < 3; d++) wp[d] += acc[d] - a0[d];
+          wn[0] -= b->nx[j] * F, wn[1] -= b->ny[j] * F, wn[2] -= b->nz[j] * F;
+        }
+        if (plastic && wall_shear && b->friction[j]) {
+          /* the elasto-plastic model: its damping viscosity (Morris's form)
+           * and the stress, the shear that the friction boundary bounds
+           * (coulomb_bound) */
+          double cm = mb * 2.0 * mui / (ri * rb) * r2 * F / (r2 + 0.01 * h2);
+          double S[T_N], o[3];
+          for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] / (rb * rb);
+          tensor_dot(S, gw, o);
+          const double bv[3] = {b->vx[j], b->vy[j], b->vz[j]};
+          for (int d = 0; d < 3; d++) ws[d] += mb * o[d] + cm * (vi[d] - bv[d]);
+        } else if (viscous && morris && wall_shear && b->friction[j]) {
+          /* the wall moves at the Adami no-slip velocity and takes mu_i */
+          double cm = mb * 2.0 * mui / (ri * rb) * r2 * F / (r2 + 0.01 * h2);
+          acc[0] += cm * (vi[0] - b->vx[j]);
+          acc[1] += cm * (vi[1] - b->vy[j]);
+          acc[2] += cm * (vi[2] - b->vz[j]);
+        } else if (viscous && wall_shear && b->friction[j]) {
+          double S[T_N], o[3];
+          double irb2 = 1.0 / (rb * rb);
+          for (int tt = 0; tt < T_N; tt++) S[tt] = ti[tt] + b->tau[tt][j] * irb2;
+          tensor_dot(S, gw, o);
+          acc[0] += mb * o[0];
+          acc[1] += mb * o[1];
+          acc[2] += mb * o[2];
+        }
       }
     }
     if (plastic) {

@@ -45,7 +45,6 @@ SPH_INLINE void GRADIENT_SUMS(lsph_sim *s, size_t i, const int kernel, const int
   double a01 = 0, a02 = 0, a12 = 0;
   double near2 = INFINITY;
   const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
-  double *fF = P->ff_f + i * (size_t)P->slots_ff;
   const int nff = P->ff_n[i], eff = sph_pairs_padded(nff);
   const int64_t nff64 = nff;
   const double *pack = P->pack_f;
@@ -53,14 +52,15 @@ SPH_INLINE void GRADIENT_SUMS(lsph_sim *s, size_t i, const int kernel, const int
     const int cn = eff - c0 < CHUNK ? eff - c0 : CHUNK;
     double nb[8][CHUNK] __attribute__((aligned(64))); /* x y z vx vy vz vol rho */
     for (int t = 0; t < cn; t += SPH_PAIRS_BLOCK) load_block(pack, 8, fj + c0 + t, nb, t);
+    double nF[CHUNK] __attribute__((aligned(64)));
+    chunk_factors(k, kernel, xi, yi, zi, nb[0], nb[1], nb[2], nff64 - c0, cn, nF);
   GRADIENT_SIMD_FLUID
     for (int64_t t = 0; t < cn; t++) { /* 64-bit: no 32-bit lanes in the loop */
       const int64_t n = c0 + t;
       double dx = xi - nb[0][t], dy = yi - nb[1][t], dz = zi - nb[2][t];
       double r2 = dx * dx + dy * dy + dz * dz;
       near2 = n < nff64 && r2 < near2 ? r2 : near2;
-      double F = n < nff64 ? sph_kernel_f_r2(k, kernel, r2) : 0.0;
-      fF[n] = F;
+      double F = nF[t];
       const uint64_t in = lane_mask(F != 0.0);
       double gx = keep(dx * F, in), gy = keep(dy * F, in), gz = keep(dz * F, in);
       double Vj = keep(nb[6][t], in);
@@ -85,21 +85,19 @@ SPH_INLINE void GRADIENT_SUMS(lsph_sim *s, size_t i, const int kernel, const int
   const double *bfr = P->b_friction;
   const double shear_on = wall_shear ? 1.0 : 0.0; /* a double: it enters the masks */
   const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
-  double *bF = P->fb_f + i * (size_t)P->slots_fb;
   const int nfb = P->fb_n[i], efb = sph_pairs_padded(nfb);
   const int64_t nfb64 = nfb;
   for (int c0 = 0; c0 < efb; c0 += CHUNK) {
     const int cn = efb - c0 < CHUNK ? efb - c0 : CHUNK;
     uint64_t jj[CHUNK];
     for (int t = 0; t < cn; t++) jj[t] = bj[c0 + t];
+    double nF[CHUNK] __attribute__((aligned(64)));
+    chunk_factors_gather(k, kernel, xi, yi, zi, bx, by, bz, jj, nfb64 - c0, cn, nF);
   GRADIENT_SIMD_BOUNDARY
     for (int64_t t = 0; t < cn; t++) { /* 64-bit: no 32-bit lanes in the loop */
-      const int64_t n = c0 + t;
       const size_t j = jj[t];
       double dx = xi - bx[j], dy = yi - by[j], dz = zi - bz[j];
-      double r2 = dx * dx + dy * dy + dz * dz;
-      double F = n < nfb64 ? sph_kernel_f_r2(k, kernel, r2) : 0.0;
-      bF[n] = F;
+      double F = nF[t];
       const uint64_t in = lane_mask(F != 0.0);
       const uint64_t shear = in & lane_mask(shear_on * bfr[j] != 0.0);
       double gx = keep(dx * F, in), gy = keep(dy * F, in), gz = keep(dz * F, in);

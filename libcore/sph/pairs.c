@@ -27,7 +27,8 @@ static int grow(void **p, size_t n, size_t size) {
  * fluid's boundary lists, whole at a run's peak (resident 1): a build
  * writes only the rows of particles near a wall, but every reorder puts
  * other particles in those rows, and over a run the pages written add up
- * to nearly all of them (a 3D dam break of 54 000 particles: of fb_f's
+ * to nearly all of them (a 3D dam break of 54 000 particles: of the
+ * kernel factors' list fb_f, since dropped,
  * pages in use 58% resident after the first step, 62% after 200; the
  * process then grows past the whole count by 600 steps); the pages the
  * builds so far wrote with resident 2, the last build's rows of entries
@@ -37,10 +38,8 @@ static int grow(void **p, size_t n, size_t size) {
  * whole boundary (build). */
 #define SPH_PAIRS_LISTS(X)                                                                         \
   X(ff_j, F, FF, p->slots_ff)                                                                      \
-  X(ff_f, F, FF, p->slots_ff)                                                                      \
   X(ff_n, F, ALL, 1)                                                                               \
   X(fb_j, F, FB, p->slots_fb)                                                                      \
-  X(fb_f, F, FB, p->slots_fb)                                                                      \
   X(fb_n, F, ALL, 1)                                                                               \
   X(bf_i, Q, BF, p->slots_bf)                                                                      \
   X(bf_w, Q, BF, p->slots_bf)                                                                      \

@@ -5,10 +5,13 @@
  * the 3^dim cells of edge support + skin around each particle) and kept
  * while no fluid particle has moved more than skin/2 since, so that no pair
  * can come within the support unlisted; they are rebuilt after the fluid is
- * reordered. Every evaluation recomputes the kernel values the passes need
- * from the current positions (the boundary's in sph_pairs_update, the
- * fluid's in the gradient pass, forces.c); a listed pair beyond the support
- * gets W = 0 and F = 0 and adds exactly nothing to any sum.
+ * reordered. The lists of the fluid hold indices only: every pass computes
+ * the kernel factor of a fluid particle's pair from the current positions
+ * (chunk_factors, forces.c), which costs less than the 8 bytes a pair of
+ * storage it saves (docs/performance.md); the boundary's lists keep W (and
+ * F on obstacle particles), computed once an evaluation in
+ * sph_pairs_update. A listed pair beyond the support gets W = 0 and F = 0
+ * and adds exactly nothing to any sum.
  *
  * Each list is sorted by neighbour index, the order the sums are taken in,
  * so a sum depends not on the thread count. It does depend on when the
@@ -38,11 +41,9 @@ typedef struct sph_pairs {
   int slots_ff, slots_fb, slots_bf; /* slots per particle */
   /* fluid i: fluid neighbours ff_j[i*slots_ff + k], k < ff_n[i] */
   uint32_t *ff_j;
-  double *ff_f;                 /* (dW/dr)/r */
   int *ff_n;
   /* fluid i: boundary neighbours (sorted boundary index) */
   uint32_t *fb_j;
-  double *fb_f;
   int *fb_n;
   /* active boundary q: fluid neighbours */
   uint32_t *bf_i;
