@@ -112,8 +112,8 @@ static void renormalise(int dim, double M[3][3], const double r[3], double g[3])
 #define CHUNK 64
 
 /* Lanes k..k+7 of the buffers nb[f][.] (f < 8) from the packed rows of the
- * 8 neighbours j[0..7] (pack + stride j: a 64-byte line of sph_pairs.pack_f
- * or pack_r): 8 row loads and a transposition
+ * 8 neighbours j[0..7] (pack + stride j: a 64-byte line of
+ * sph_pairs.pack_r): 8 row loads and a transposition
  * of the 8x8 block, where the compiler has vector extensions; else copies. */
 #if defined(__GNUC__) && !defined(__clang__)
 typedef double v8d __attribute__((vector_size(64)));
@@ -234,7 +234,7 @@ static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M
  * apart are cache misses the hardware prefetcher does not foresee. */
 SPH_PREFETCH_INLINE void prefetch_boundary_list(const sph_pairs *P, size_t a) {
   const int n = P->fb_n[a];
-  sph_pairs_prefetch(P->fb_j + a * (size_t)P->slots_fb, n * sizeof *P->fb_j, 0);
+  sph_pairs_prefetch(sph_pairs_fb(P, a), n * sizeof *P->fb_j, 0);
 }
 
 void sph_fluid_gradients(lsph_sim *s) {
@@ -243,10 +243,10 @@ void sph_fluid_gradients(lsph_sim *s) {
   const int marrone = s->c.delta_form == LSPH_DELTA_MARRONE;
   const double ratio = s->c.mu0_ratio, floor_ = s->c.shear_floor;
   const int model = s->c.rheology, plastic = s->plastic;
-  double *pack = s->pairs.pack_f;
+  double *pack = s->pairs.pack_r; /* its first line (pairs.h) */
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < f->n; i++) {
-    double *r = pack + 8 * i;
+    double *r = pack + 24 * i;
     r[0] = f->x[i], r[1] = f->y[i], r[2] = f->z[i];
     r[3] = f->vx[i], r[4] = f->vy[i], r[5] = f->vz[i];
     r[6] = f->vol[i], r[7] = f->rho[i];
@@ -381,14 +381,14 @@ SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int kernel, 
                gi1 = delta == LSPH_DELTA_MARRONE ? f->grho[1][i] : 0.0,
                gi2 = delta == LSPH_DELTA_MARRONE ? f->grho[2][i] : 0.0;
   double drho = 0.0, ax = 0.0, ay = 0.0, az = 0.0;
-  const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
+  const uint32_t *fj = sph_pairs_ff(P, i);
   const int nff = P->ff_n[i], eff = sph_pairs_padded(nff);
   const int64_t nff64 = nff;
   const double *pack = P->pack_r;
   for (int c0 = 0; c0 < eff; c0 += CHUNK) {
     const int cn = eff - c0 < CHUNK ? eff - c0 : CHUNK;
-    double na[8][CHUNK] __attribute__((aligned(64))); /* x y z vx vy vz rho m */
-    double nc[8][CHUNK] __attribute__((aligned(64))); /* grho c p/rho^2 vol mu */
+    double na[8][CHUNK] __attribute__((aligned(64))); /* x y z vx vy vz vol rho */
+    double nc[8][CHUNK] __attribute__((aligned(64))); /* grho c p/rho^2 m mu */
     double nt[8][CHUNK] __attribute__((aligned(64))); /* tau/rho^2 */
     for (int t = 0; t < cn; t += SPH_PAIRS_BLOCK) {
       load_block(pack, 24, fj + c0 + t, na, t);
@@ -404,14 +404,14 @@ SPH_INLINE void rates_fluid_sums(const lsph_sim *s, size_t i, const int kernel, 
       const double dx = xi - na[0][t], dy = yi - na[1][t], dz = zi - na[2][t];
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double gx = dx * F, gy = dy * F, gz = dz * F;
-      const double rj = na[6][t], mj = na[7][t];
+      const double rj = na[7][t], mj = nc[5][t];
       const double ux = vxi - na[3][t], uy = vyi - na[4][t], uz = vzi - na[5][t];
       double d = mj * (ux * gx + uy * gy + uz * gz);
       if (delta != LSPH_DELTA_NONE) {
         double psi = 2.0 * (rj - ri);
         if (delta == LSPH_DELTA_MARRONE)
           psi += (gi0 + nc[0][t]) * dx + (gi1 + nc[1][t]) * dy + (gi2 + nc[2][t]) * dz;
-        d -= dcoef * psi * r2 * F / (r2 + deps) * nc[5][t];
+        d -= dcoef * psi * r2 * F / (r2 + deps) * na[6][t];
       }
       const double vr = ux * dx + uy * dy + uz * dz;
       const double phi = h * vr / (r2 + h2v);
@@ -496,13 +496,10 @@ void sph_fluid_rates(lsph_sim *s) {
   double *pack = s->pairs.pack_r;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < f->n; i++) {
-    double *r = pack + 24 * i;
-    r[0] = f->x[i], r[1] = f->y[i], r[2] = f->z[i];
-    r[3] = f->vx[i], r[4] = f->vy[i], r[5] = f->vz[i];
-    r[6] = f->rho[i], r[7] = f->m[i];
+    double *r = pack + 24 * i; /* the first line is the gradient pass's */
     r[8] = marrone ? f->grho[0][i] : 0.0, r[9] = marrone ? f->grho[1][i] : 0.0;
     r[10] = marrone ? f->grho[2][i] : 0.0;
-    r[11] = f->sound[i], r[12] = f->p_rho2[i], r[13] = f->vol[i], r[14] = f->mu[i];
+    r[11] = f->sound[i], r[12] = f->p_rho2[i], r[13] = f->m[i], r[14] = f->mu[i];
     r[15] = 0.0;
     for (int t = 0; t < T_N; t++) r[16 + t] = f->tau_rho2[t][i];
     r[22] = r[23] = 0.0;
@@ -526,7 +523,7 @@ void sph_fluid_rates(lsph_sim *s) {
     double best_r2 = s->k.support2, gap = INFINITY; /* within the support only */
     double gap_kind = LSPH_BND_TERRAIN;
     rates_fluid_sums_of_run(s, i, viscous, &drho, acc);
-    const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
+    const uint32_t *bj = sph_pairs_fb(P, i);
     const int nfb = P->fb_n[i], efb = sph_pairs_padded(nfb);
     for (int b0 = 0; b0 < efb; b0 += CHUNK) {
       /* the kernel factors as the gradient pass has them: the same chunks of

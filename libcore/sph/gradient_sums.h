@@ -44,14 +44,14 @@ SPH_INLINE void GRADIENT_SUMS(lsph_sim *s, size_t i, const int kernel, const int
   double gr0 = 0, gr1 = 0, gr2 = 0;
   double a01 = 0, a02 = 0, a12 = 0;
   double near2 = INFINITY;
-  const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
+  const uint32_t *fj = sph_pairs_ff(P, i);
   const int nff = P->ff_n[i], eff = sph_pairs_padded(nff);
   const int64_t nff64 = nff;
-  const double *pack = P->pack_f;
+  const double *pack = P->pack_r; /* its first line: x y z vx vy vz vol rho */
   for (int c0 = 0; c0 < eff; c0 += CHUNK) {
     const int cn = eff - c0 < CHUNK ? eff - c0 : CHUNK;
     double nb[8][CHUNK] __attribute__((aligned(64))); /* x y z vx vy vz vol rho */
-    for (int t = 0; t < cn; t += SPH_PAIRS_BLOCK) load_block(pack, 8, fj + c0 + t, nb, t);
+    for (int t = 0; t < cn; t += SPH_PAIRS_BLOCK) load_block(pack, 24, fj + c0 + t, nb, t);
     double nF[CHUNK] __attribute__((aligned(64)));
     chunk_factors(k, kernel, xi, yi, zi, nb[0], nb[1], nb[2], nff64 - c0, cn, nF);
   GRADIENT_SIMD_FLUID
@@ -84,7 +84,7 @@ SPH_INLINE void GRADIENT_SUMS(lsph_sim *s, size_t i, const int kernel, const int
   const double *bvol = b->vol, *brho = b->rho;
   const double *bfr = P->b_friction;
   const double shear_on = wall_shear ? 1.0 : 0.0; /* a double: it enters the masks */
-  const uint32_t *bj = P->fb_j + i * (size_t)P->slots_fb;
+  const uint32_t *bj = sph_pairs_fb(P, i);
   const int nfb = P->fb_n[i], efb = sph_pairs_padded(nfb);
   const int64_t nfb64 = nfb;
   for (int c0 = 0; c0 < efb; c0 += CHUNK) {

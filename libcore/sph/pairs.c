@@ -18,28 +18,24 @@ static int grow(void **p, size_t n, size_t size) {
 
 /* Every array of the lists, declared once (sizing, freeing and the memory
  * count of sph_pairs_bytes are generated from it): X(member, rows,
- * written, slots), sized for rows (F: the fluid, Q: the active boundary)
- * times slots elements of its type, of which a build and an evaluation
- * write (what sph_pairs_bytes counts as resident) every row in use (ALL)
- * or in each row its entries: FF the fluid's list padded to whole blocks,
- * BF the active boundary's, BO those of obstacle particles only (the
- * kernel gradients, which only the obstacle force reads), and FB the
- * fluid's boundary lists, whole at a run's peak (resident 1): a build
- * writes only the rows of particles near a wall, but every reorder puts
- * other particles in those rows, and over a run the pages written add up
- * to nearly all of them (a 3D dam break of 54 000 particles: of the
- * kernel factors' list fb_f, since dropped,
- * pages in use 58% resident after the first step, 62% after 200; the
- * process then grows past the whole count by 600 steps); the pages the
- * builds so far wrote with resident 2, the last build's rows of entries
- * (exact after the first build). pack_f and
- * pack_r are aligned (aligned_alloc, not realloc: their contents are an
- * evaluation's, rewritten before use) and b_friction is sized for the
- * whole boundary (build). */
+ * written, slots), sized for rows (F: the fluid, Q: the active boundary;
+ * PF, PB: the entries of the fluid's fluid and boundary lists) times slots
+ * elements of its type, of which a build and an evaluation write (what
+ * sph_pairs_bytes counts as resident) every row in use (ALL), in each row
+ * its entries (BF the active boundary's, BO those of obstacle particles
+ * only: the kernel gradients, which only the obstacle force reads), or the
+ * most entries a build has written (FF, FB: the lists are stored back to
+ * back from the start of their array; FB at a run's peak, resident 1, is
+ * every fluid particle with a boundary list as long as the mean of those
+ * that have one, for a mass that spreads over its walls). pack_r is aligned
+ * (aligned_alloc, not realloc: its contents are an evaluation's, rewritten
+ * before use) and b_friction is sized for the whole boundary (build). */
 #define SPH_PAIRS_LISTS(X)                                                                         \
-  X(ff_j, F, FF, p->slots_ff)                                                                      \
+  X(ff_j, PF, FF, 1)                                                                               \
+  X(ff_off, F, ALL, 1)                                                                             \
   X(ff_n, F, ALL, 1)                                                                               \
-  X(fb_j, F, FB, p->slots_fb)                                                                      \
+  X(fb_j, PB, FB, 1)                                                                               \
+  X(fb_off, F, ALL, 1)                                                                             \
   X(fb_n, F, ALL, 1)                                                                               \
   X(bf_i, Q, BF, p->slots_bf)                                                                      \
   X(bf_w, Q, BF, p->slots_bf)                                                                      \
@@ -49,9 +45,7 @@ static int grow(void **p, size_t n, size_t size) {
   X(y_ref, F, ALL, 1)                                                                              \
   X(z_ref, F, ALL, 1)
 #define SPH_PAIRS_PACKED(X)                                                                        \
-  X(pack_f, F, ALL, 8)                                                                             \
   X(pack_r, F, ALL, 24)
-
 /* The struct's pointers, from ff_j to z_ref, are these arrays and
  * b_friction: a member added among them without its row here fails to
  * compile. */
@@ -62,6 +56,8 @@ _Static_assert(offsetof(sph_pairs, valid) - offsetof(sph_pairs, ff_j) ==
                "sph_pairs: an array not in SPH_PAIRS_LISTS or SPH_PAIRS_PACKED");
 #undef SPH_PAIRS_COUNT
 
+/* The per-particle arrays, for nf fluid and nq active boundary particles
+ * (with an eighth to spare when they grow). */
 static int size_arrays(sph_pairs *p, size_t nf, size_t nq, int force) {
   if (!force && nf <= p->cap_nf && nq <= p->cap_nq) return 0;
   size_t cf = nf > p->cap_nf || force ? nf + nf / 8 + 16 : p->cap_nf;
@@ -70,10 +66,20 @@ static int size_arrays(sph_pairs *p, size_t nf, size_t nq, int force) {
   if (cq < p->cap_nq) cq = p->cap_nq;
   const size_t F = cf, Q = cq;
   (void)Q;
-#define GROW(member, rows, written, slots)                                                         \
+#define GROW_ROWS(member, rows, slots)                                                             \
   if (grow((void **)&p->member, (rows) * (size_t)(slots), sizeof *p->member)) return -1;
+#define GROW_F(member, slots) GROW_ROWS(member, F, slots)
+#define GROW_Q(member, slots) GROW_ROWS(member, Q, slots)
+#define GROW_PF(member, slots) /* sized by the build (size_list) */
+#define GROW_PB(member, slots)
+#define GROW(member, rows, written, slots) GROW_##rows(member, slots)
   SPH_PAIRS_LISTS(GROW)
 #undef GROW
+#undef GROW_PB
+#undef GROW_PF
+#undef GROW_Q
+#undef GROW_F
+#undef GROW_ROWS
 #define PACK(member, rows, written, slots)                                                         \
   free(p->member);                                                                                 \
   p->member = aligned_alloc(64, (rows) * (size_t)(slots) * sizeof *p->member);                     \
@@ -85,18 +91,33 @@ static int size_arrays(sph_pairs *p, size_t nf, size_t nq, int force) {
   return 0;
 }
 
+/* A list array for n entries (with an eighth to spare when it grows; its
+ * contents are the build's, written after). */
+static int size_list(uint32_t **a, size_t *cap, size_t n) {
+  if (n <= *cap && *a) return 0;
+  size_t c = n + n / 8 + 64;
+  free(*a);
+  *a = malloc(c * sizeof **a);
+  if (!*a) {
+    *cap = 0;
+    return -1;
+  }
+  *cap = c;
+  return 0;
+}
+
 /* The bytes of the 4 KiB pages that the written part of the rows of a
  * list touches: row r (slots elements of esize bytes from base) written in
- * its first n[r] entries (padded to whole blocks with pad), rows with none
- * written, or for which skip says so, not at all. A page untouched is not
- * resident (the lists are realloc'd, not cleared). */
+ * its first n[r] entries, rows with none written, or for which skip says
+ * so, not at all. A page untouched is not resident (the lists are
+ * realloc'd, not cleared). */
 static size_t touched(const void *base, size_t esize, int slots, const int *n, size_t rows,
-                      int pad, const lsph_sim *s) {
+                      const lsph_sim *s) {
   const uintptr_t page = 4096;
   uintptr_t last = 0; /* one past the last page counted */
   size_t pages = 0;
   for (size_t r = 0; r < rows; r++) {
-    int k = pad ? sph_pairs_padded(n[r]) : n[r];
+    int k = n[r];
     if (k <= 0) continue;
     if (s && s->b.kind[s->cells.bactive[r]] != LSPH_BND_OBSTACLE) continue;
     uintptr_t lo = (uintptr_t)base + r * (size_t)slots * esize, hi = lo + (size_t)k * esize;
@@ -107,22 +128,31 @@ static size_t touched(const void *base, size_t esize, int slots, const int *n, s
   return pages * page;
 }
 
+/* The entries of the fluid's boundary lists at a run's peak: every fluid
+ * particle with a list as long as the mean of those that have one (the
+ * entries written so far, if more). */
+static size_t fb_peak(const sph_pairs *p) {
+  size_t with = 0;
+  for (size_t i = 0; i < p->nf; i++) with += p->fb_n[i] > 0;
+  size_t peak = with ? (size_t)((double)p->len_fb / (double)with * (double)p->nf) : 0;
+  return peak > p->high_fb ? peak : p->high_fb;
+}
+
 #define WRITTEN_ALL(member, rows_in_use, slots) (rows_in_use) * (size_t)(slots) * sizeof *p->member
-#define WRITTEN_FF(member, rows_in_use, slots)                                                     \
-  touched(p->member, sizeof *p->member, slots, p->ff_n, NF, 1, NULL)
+#define WRITTEN_FF(member, rows_in_use, slots) p->high_ff * sizeof *p->member
 #define WRITTEN_FB(member, rows_in_use, slots)                                                     \
-  (resident == 2 ? touched(p->member, sizeof *p->member, slots, p->fb_n, NF, 1, NULL)              \
-                 : WRITTEN_ALL(member, rows_in_use, slots))
+  (resident == 2 ? p->high_fb : fb_peak(p)) * sizeof *p->member
 #define WRITTEN_BF(member, rows_in_use, slots)                                                     \
-  touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, 0, NULL)
+  touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, NULL)
 #define WRITTEN_BO(member, rows_in_use, slots)                                                     \
-  touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, 0, s)
+  touched(p->member, sizeof *p->member, slots, p->bf_n, NQ, s)
 
 size_t sph_pairs_bytes(const lsph_sim *s, int resident) {
   const sph_pairs *p = &s->pairs;
-  const size_t F = p->cap_nf, Q = p->cap_nq, NF = p->nf;
+  const size_t F = p->cap_nf, Q = p->cap_nq, PF = p->cap_ff, PB = p->cap_fb, NF = p->nf;
   const size_t NQ = p->nq < s->cells.nbactive ? p->nq : s->cells.nbactive;
-  const size_t F_in_use = NF, Q_in_use = NQ;
+  const size_t F_in_use = NF, Q_in_use = NQ, PF_in_use = p->len_ff, PB_in_use = p->len_fb;
+  (void)PF_in_use, (void)PB_in_use;
   size_t bytes = p->b_friction ? s->b.n * sizeof *p->b_friction : 0;
 #define BYTES(member, rows, written, slots)                                                        \
   if (p->member)                                                                                   \
@@ -154,53 +184,88 @@ static inline void pad_list(uint32_t *a, int n) {
   for (int k = n, end = sph_pairs_padded(n); k < end; k++) a[k] = a[n - 1];
 }
 
-/* One scan for the pairs within support + skin; returns the largest
- * neighbour counts seen (which may exceed the slots, in which case the lists
- * are incomplete). */
-static void scan(lsph_sim *s, double reach2, int *mff, int *mfb, int *mbf) {
+/* The neighbours of fluid particle i within the reach (squared: reach2),
+ * fluid and boundary, in the 3^dim cells around it: counted (ff, fb NULL)
+ * or written to ff and fb, at most nff and nfb of them (the counts). */
+static inline void fluid_neighbours(const lsph_sim *s, size_t i, double reach2, uint32_t *ff,
+                                    uint32_t *fb, int *nff, int *nfb) {
+  const sph_fluid_state *f = &s->f;
+  const sph_boundary_state *b = &s->b;
+  const sph_cells *g = &s->cells;
+  const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
+  const int cff = *nff, cfb = *nfb;
+  int a = 0, c = 0;
+  size_t around[27];
+  int na = sph_cells_around(g, g->fcell[i], around);
+  for (int q = 0; q < na; q++) {
+    size_t cell = around[q];
+    for (size_t t = g->fstart[cell]; t < g->fstart[cell + 1]; t++) {
+      size_t j = g->fitem[t];
+      if (j == i) continue;
+      double dx = xi - f->x[j], dy = yi - f->y[j], dz = zi - f->z[j];
+      if (dx * dx + dy * dy + dz * dz >= reach2) continue;
+      if (ff && a < cff) ff[a] = (uint32_t)j;
+      a++;
+    }
+    for (size_t j = g->bstart[cell]; j < g->bend[cell]; j++) {
+      double dx = xi - b->x[j], dy = yi - b->y[j], dz = zi - b->z[j];
+      if (dx * dx + dy * dy + dz * dz >= reach2) continue;
+      if (fb && c < cfb) fb[c] = (uint32_t)j;
+      c++;
+    }
+  }
+  *nff = a;
+  *nfb = c;
+}
+
+/* The fluid's lists: the neighbours counted, the lists placed back to back
+ * (each padded to whole blocks), then found again and written, sorted and
+ * padded. */
+static int scan_fluid(lsph_sim *s, double reach2) {
+  sph_pairs *p = &s->pairs;
+  const size_t nf = s->f.n;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (size_t i = 0; i < nf; i++) {
+    int a = 0, c = 0;
+    fluid_neighbours(s, i, reach2, NULL, NULL, &a, &c);
+    p->ff_n[i] = a;
+    p->fb_n[i] = c;
+  }
+  size_t lf = 0, lb = 0;
+  for (size_t i = 0; i < nf; i++) {
+    p->ff_off[i] = lf;
+    p->fb_off[i] = lb;
+    lf += (size_t)sph_pairs_padded(p->ff_n[i]);
+    lb += (size_t)sph_pairs_padded(p->fb_n[i]);
+  }
+  if (size_list(&p->ff_j, &p->cap_ff, lf) || size_list(&p->fb_j, &p->cap_fb, lb)) return -1;
+  p->len_ff = lf;
+  p->len_fb = lb;
+  if (lf > p->high_ff) p->high_ff = lf;
+  if (lb > p->high_fb) p->high_fb = lb;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (size_t i = 0; i < nf; i++) {
+    uint32_t *fj = p->ff_j + p->ff_off[i], *bj = p->fb_j + p->fb_off[i];
+    int a = p->ff_n[i], c = p->fb_n[i];
+    fluid_neighbours(s, i, reach2, fj, bj, &a, &c);
+    /* the same tests as the count's: the same neighbours */
+    sort_indices(fj, p->ff_n[i]);
+    pad_list(fj, p->ff_n[i]);
+    sort_indices(bj, p->fb_n[i]);
+    pad_list(bj, p->fb_n[i]);
+  }
+  return 0;
+}
+
+/* The active boundary's lists; returns the largest neighbour count seen
+ * (which may exceed the slots, in which case the lists are incomplete). */
+static int scan_boundary(lsph_sim *s, double reach2) {
   sph_pairs *p = &s->pairs;
   const sph_fluid_state *f = &s->f;
   const sph_boundary_state *b = &s->b;
   const sph_cells *g = &s->cells;
-  const int sff = p->slots_ff, sfb = p->slots_fb, sbf = p->slots_bf;
-  int a = 0, c_ = 0, d = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(max : a, c_)
-  for (size_t i = 0; i < f->n; i++) {
-    const double xi = f->x[i], yi = f->y[i], zi = f->z[i];
-    uint32_t *fj = p->ff_j + i * (size_t)sff, *bj = p->fb_j + i * (size_t)sfb;
-    int nff = 0, nfb = 0;
-    size_t around[27];
-    int na = sph_cells_around(g, g->fcell[i], around);
-    for (int q = 0; q < na; q++) {
-      size_t c = around[q];
-      for (size_t t = g->fstart[c]; t < g->fstart[c + 1]; t++) {
-        size_t j = g->fitem[t];
-        if (j == i) continue;
-        double dx = xi - f->x[j], dy = yi - f->y[j], dz = zi - f->z[j];
-        if (dx * dx + dy * dy + dz * dz >= reach2) continue;
-        if (nff < sff) fj[nff] = (uint32_t)j;
-        nff++;
-      }
-      for (size_t j = g->bstart[c]; j < g->bend[c]; j++) {
-        double dx = xi - b->x[j], dy = yi - b->y[j], dz = zi - b->z[j];
-        if (dx * dx + dy * dy + dz * dz >= reach2) continue;
-        if (nfb < sfb) bj[nfb] = (uint32_t)j;
-        nfb++;
-      }
-    }
-    p->ff_n[i] = nff;
-    p->fb_n[i] = nfb;
-    if (nff <= sff) {
-      sort_indices(fj, nff);
-      pad_list(fj, nff);
-    }
-    if (nfb <= sfb) {
-      sort_indices(bj, nfb);
-      pad_list(bj, nfb);
-    }
-    if (nff > a) a = nff;
-    if (nfb > c_) c_ = nfb;
-  }
+  const int sbf = p->slots_bf;
+  int d = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(max : d)
   for (size_t q = 0; q < g->nbactive; q++) {
     size_t j = g->bactive[q];
@@ -222,9 +287,7 @@ static void scan(lsph_sim *s, double reach2, int *mff, int *mfb, int *mbf) {
     if (n <= sbf) sort_indices(fi, n);
     if (n > d) d = n;
   }
-  *mff = a;
-  *mfb = c_;
-  *mbf = d;
+  return d;
 }
 
 static int build(lsph_sim *s, lsph_error *e) {
@@ -235,15 +298,12 @@ static int build(lsph_sim *s, lsph_error *e) {
   if (nf >= UINT32_MAX || s->b.n >= UINT32_MAX)
     return lsph_fail(e, LSPH_EDATA, "scene: more than 2^32 particles");
   const double reach = s->k.support + SPH_PAIRS_SKIN * s->k.h;
-  if (!p->slots_ff) {
-    /* from the points of a lattice of pitch dp within the reach: 1.3 times
-     * them for the fluid (compressed flow packs closer), 0.6 times for the
-     * fluid-boundary lists (a wall fills a half space at most, a corner a
-     * little more); more are made when a build finds more */
+  if (!p->slots_bf) {
+    /* from the points of a lattice of pitch dp within the reach, 0.6 times
+     * them (a wall fills a half space at most, a corner a little more);
+     * more are made when a build finds more */
     double R = reach / s->dp;
     double lattice = s->dim == 2 ? M_PI * R * R : 4.0 / 3.0 * M_PI * R * R * R;
-    p->slots_ff = sph_pairs_padded((int)(1.3 * lattice) + 8); /* whole padding blocks */
-    p->slots_fb = sph_pairs_padded((int)(0.6 * lattice) + 8);
     p->slots_bf = (int)(0.6 * lattice) + 8;
   }
   int force = 0;
@@ -252,15 +312,14 @@ static int build(lsph_sim *s, lsph_error *e) {
       return lsph_fail(e, LSPH_ENOMEM, "neighbour lists: out of memory");
     p->nf = nf;
     p->nq = nq;
-    int mff, mfb, mbf;
-    scan(s, reach * reach, &mff, &mfb, &mbf);
-    if (mff <= p->slots_ff && mfb <= p->slots_fb && mbf <= p->slots_bf) break;
+    int mbf = scan_boundary(s, reach * reach);
+    if (mbf <= p->slots_bf) break;
     /* more neighbours than slots somewhere: widen and scan again */
-    if (mff > p->slots_ff) p->slots_ff = sph_pairs_padded(mff + mff / 4 + 4);
-    if (mfb > p->slots_fb) p->slots_fb = sph_pairs_padded(mfb + mfb / 4 + 4);
-    if (mbf > p->slots_bf) p->slots_bf = mbf + mbf / 4 + 4;
+    p->slots_bf = mbf + mbf / 4 + 4;
     force = 1;
   }
+  if (scan_fluid(s, reach * reach))
+    return lsph_fail(e, LSPH_ENOMEM, "neighbour lists: out of memory");
   const sph_boundary_state *b = &s->b;
   if (grow((void **)&p->b_friction, b->n, sizeof *p->b_friction))
     return lsph_fail(e, LSPH_ENOMEM, "neighbour lists: out of memory");

@@ -22,11 +22,15 @@
  * its lists from them: the lists the uninterrupted run holds, so that it
  * repeats that run bit for bit.
  *
- * Storage is a fixed number of slots per particle (grown, and the build
- * redone, when a particle has more neighbours than slots). The lists of a
- * fluid particle (ff, fb) are padded to a multiple of SPH_PAIRS_BLOCK
+ * The fluid's lists are stored back to back in one array each (ff_j,
+ * fb_j; row i from ff_off[i], fb_off[i]), sized by a first scan that
+ * counts each particle's neighbours: a particle takes the entries it has,
+ * and one with no wall near takes none of the boundary array. The lists of
+ * a fluid particle (ff, fb) are padded to a multiple of SPH_PAIRS_BLOCK
  * entries with copies of their last entry, which the passes give F = 0, so
- * that a SIMD loop over a list runs in whole blocks (forces.c). */
+ * that a SIMD loop over a list runs in whole blocks (forces.c). The active
+ * boundary's lists (bf) have a fixed number of slots per particle (grown,
+ * and the scan redone, when a particle has more neighbours than slots). */
 #ifndef LSPH_SPH_PAIRS_H
 #define LSPH_SPH_PAIRS_H
 
@@ -38,24 +42,29 @@
 typedef struct sph_pairs {
   size_t nf, nq;                /* fluid particles, active boundary particles */
   size_t cap_nf, cap_nq;        /* particles the arrays were sized for */
-  int slots_ff, slots_fb, slots_bf; /* slots per particle */
-  /* fluid i: fluid neighbours ff_j[i*slots_ff + k], k < ff_n[i] */
+  size_t cap_ff, cap_fb;        /* entries ff_j and fb_j were sized for */
+  size_t len_ff, len_fb;        /* entries of the last build (padded lists) */
+  size_t high_ff, high_fb;      /* the most entries a build has written */
+  int slots_bf;                 /* slots per active boundary particle */
+  /* fluid i: fluid neighbours ff_j[ff_off[i] + k], k < ff_n[i]
+   * (sph_pairs_ff) */
   uint32_t *ff_j;
+  size_t *ff_off;
   int *ff_n;
-  /* fluid i: boundary neighbours (sorted boundary index) */
+  /* fluid i: boundary neighbours (sorted boundary index), fb_j[fb_off[i] +
+   * k], k < fb_n[i] (sph_pairs_fb) */
   uint32_t *fb_j;
+  size_t *fb_off;
   int *fb_n;
   /* active boundary q: fluid neighbours */
   uint32_t *bf_i;
   double *bf_w, *bf_f;          /* W, and (dW/dr)/r on obstacle particles only */
   int *bf_n;
-  /* per fluid particle, 8 doubles on a 64-byte line: x y z vx vy vz vol
-   * rho of the evaluation, the neighbour's values of the gradient pass
-   * packed so that a block of 8 neighbours is loaded as 8 rows (forces.c) */
-  double *pack_f;
-  /* per fluid particle, 24 doubles on three 64-byte lines, the neighbour's
-   * values of the rates pass: x y z vx vy vz rho m | grho (3) c p/rho^2
-   * m/rho mu 0 | tau/rho^2 (6) 0 0 (forces.c) */
+  /* per fluid particle, 24 doubles on three 64-byte lines, the values a
+   * pass takes of a neighbour, packed so that a block of 8 neighbours is
+   * loaded as 8 rows (forces.c): x y z vx vy vz m/rho rho, written by the
+   * gradient pass and read by both | grho (3) c p/rho^2 m mu 0 | tau/rho^2
+   * (6) 0 0, written by the rates pass */
   double *pack_r;
   /* per boundary particle: 1 on a friction wall, else 0 (the friction flag
    * as a double, which a SIMD pair loop can gather; set at each build) */
@@ -73,6 +82,14 @@ struct lsph_sim;
 /* The entries a list of n neighbours takes with its padding. */
 static inline int sph_pairs_padded(int n) {
   return (n + SPH_PAIRS_BLOCK - 1) / SPH_PAIRS_BLOCK * SPH_PAIRS_BLOCK;
+}
+/* The lists of fluid particle i: its fluid neighbours, its boundary
+ * neighbours. */
+static inline const uint32_t *sph_pairs_ff(const sph_pairs *p, size_t i) {
+  return p->ff_j + p->ff_off[i];
+}
+static inline const uint32_t *sph_pairs_fb(const sph_pairs *p, size_t i) {
+  return p->fb_j + p->fb_off[i];
 }
 /* Fetch the cache lines of a row of the lists ahead of its use, to read
  * (write 0) or to write (write 1, a constant). Always inlined, and so must

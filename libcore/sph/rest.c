@@ -46,7 +46,7 @@ void sph_rest_update(lsph_sim *s) {
 #pragma omp parallel for schedule(static) reduction(+ : frozen)
   for (size_t i = 0; i < n; i++) {
     int still = !f->moving[i];
-    const uint32_t *fj = P->ff_j + i * (size_t)P->slots_ff;
+    const uint32_t *fj = sph_pairs_ff(P, i);
     for (int k = 0, nn = P->ff_n[i]; k < nn && still; k++)
       if (f->moving[fj[k]]) still = 0;
     if (!still) {
