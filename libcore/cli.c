@@ -46,17 +46,18 @@ int lsph_cli_numbers(const char *option, const char *text, double *v, int max, i
 }
 
 void lsph_cli_start(const lsph_cli_option *o, size_t n, struct option *lopts, char *shorts) {
-  size_t ns = 0;
+  size_t ns = 0, nl = 0;
   shorts[ns++] = ':'; /* a missing value: ':' */
   for (size_t i = 0; i < n; i++) {
-    lopts[i] = (struct option){o[i].name, o[i].arg ? required_argument : no_argument, NULL,
-                               o[i].id};
+    if (o[i].name) /* not a letter alone */
+      lopts[nl++] = (struct option){o[i].name, o[i].arg ? required_argument : no_argument, NULL,
+                                    o[i].id};
     if (o[i].letter) {
       shorts[ns++] = (char)o[i].letter;
       if (o[i].arg) shorts[ns++] = ':';
     }
   }
-  lopts[n] = (struct option){0, 0, 0, 0};
+  lopts[nl] = (struct option){0, 0, 0, 0};
   shorts[ns] = 0;
   opterr = 0;
   optind = 0; /* glibc: start afresh (a second parse in one process) */
@@ -82,7 +83,7 @@ int lsph_cli_next(int argc, char **argv, const struct option *lopts, const char 
 char *lsph_cli_list(const lsph_cli_option *o, size_t n) {
   lsph_text t = {0};
   for (size_t i = 0; i < n; i++) {
-    lsph_text_printf(&t, "--%s\n", o[i].name);
+    if (o[i].name) lsph_text_printf(&t, "--%s\n", o[i].name);
     if (o[i].letter) lsph_text_printf(&t, "-%c\n", o[i].letter);
   }
   return lsph_text_take(&t);
@@ -93,7 +94,9 @@ void lsph_cli_help_lines(lsph_text *t, const lsph_cli_option *o, size_t n, int c
   size_t line = t->n; /* where the option's line starts */
   for (size_t i = 0; i < n; i++) {
     const int first = t->n == line; /* not joined to the row before */
-    if (o[i].letter) lsph_text_printf(t, "%s-%c, --%s", first ? "  " : "", o[i].letter, o[i].name);
+    if (o[i].letter && !o[i].name) lsph_text_printf(t, "%s-%c", first ? "  " : "", o[i].letter);
+    else if (o[i].letter)
+      lsph_text_printf(t, "%s-%c, --%s", first ? "  " : "", o[i].letter, o[i].name);
     else lsph_text_printf(t, "%s--%s", first ? (indent ? "      " : "  ") : "", o[i].name);
     if (o[i].meta[0]) lsph_text_printf(t, " %s", o[i].meta);
     const char *s = o[i].help;

@@ -41,6 +41,7 @@ unit_tests = {
   'post_cli': 'unit/test_post_cli.c',
   'case_cli': 'unit/test_case_cli.c',
   'ensemble_lhs': 'unit/test_ensemble_lhs.c',
+  'ensemble_cli': 'unit/test_ensemble_cli.c',
   'sim_memory': 'unit/test_sim_memory.c',
 }
 foreach name, src : unit_tests

@@ -15,8 +15,10 @@ install_data(files('../scripts/plots/deposit.gp', '../scripts/plots/profile.gp',
   install_dir: lsph_plots_install_dir)
 
 # What the mains share: the messages and number parsing (tool_common.c), and
-# gnuplot for the pictures of lsph-post and lsph-ensemble (plotter.c).
+# gnuplot for the pictures of lsph-post and lsph-ensemble (plotter.c), make
+# for lsph-ensemble's calibration members (make_member.c).
 tool_common = static_library('tool_common', 'tool_common.c', 'plotter.c',
+  'make_member.c',
   dependencies: lsph_dep)
 tool_common_dep = declare_dependency(link_with: tool_common,
   dependencies: lsph_dep, include_directories: include_directories('.'))

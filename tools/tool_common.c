@@ -1,6 +1,5 @@
 #include "tool_common.h"
 
-#include <getopt.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -44,15 +43,6 @@ void tool_print_version(void) {
   char buf[512];
   lsph_version_report(buf, sizeof buf);
   printf("lsph-%s (%s)", program, buf);
-}
-
-void tool_list_options(int argc, char **argv, const struct option *longopts,
-                       const char *shorts) {
-  if (argc != 2 || strcmp(argv[1], "--list-options")) return;
-  for (const struct option *o = longopts; o->name; o++) printf("--%s\n", o->name);
-  for (const char *s = shorts; *s; s++)
-    if (*s != ':') printf("-%c\n", *s);
-  exit(0);
 }
 
 const char *tool_input(const char *path) {

@@ -29,13 +29,6 @@ void tool_print_version(void);
 int tool_info(int help, int list_options, int version, char *(*help_text)(void),
               char *(*list_text)(void));
 
-/* The hidden --list-options (tests/cli/help_options.sh): when it is the
- * only argument, print the options getopt_long is given, one a line
- * ("--name", and "-x" for each letter of shorts), and exit 0. */
-struct option;
-void tool_list_options(int argc, char **argv, const struct option *longopts,
-                       const char *shorts);
-
 /* Input: path as given; NULL means "-" when stdin is not a terminal, else a
  * usage error. Output: likewise for stdout. */
 const char *tool_input(const char *path);

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "ensemble_internal.h"
+#include "lsph/text.h"
 #include "lsph/vectors.h"
 
 static const char *algorithm_name[] = {"neldermead", "bobyqa", "cobyla", "sbplx"};
@@ -416,4 +417,23 @@ done:
   free(study_text);
   free(s);
   return st;
+}
+
+char *lsph_calibrate_summary(const lsph_calibrate_result *r) {
+  char best[512];
+  int m = 0;
+  for (int i = 0; i < r->ninputs && m < (int)sizeof best; i++)
+    m += snprintf(best + m, sizeof best - (size_t)m, "%s%s %.6g", i ? ", " : "", r->name[i],
+                  r->best[i]);
+  lsph_text t = {0};
+  if (r->csi_target)
+    lsph_text_printf(&t, "best CSI %.4f at %s (member %s; %ld evaluations, %ld failed, %ld "
+                     "within the margin; %s)", r->best_score, best, r->best_member,
+                     r->evaluations, r->failed, r->near_best, r->algorithm);
+  else
+    lsph_text_printf(&t, "best |run-out error| %.3g m (run-out %.6g m) at %s (member %s; %ld "
+                     "evaluations, %ld failed, %ld within the margin; %s)", r->best_score,
+                     r->best_runout_m, best, r->best_member, r->evaluations, r->failed,
+                     r->near_best, r->algorithm);
+  return lsph_text_take(&t);
 }

@@ -1,15 +1,14 @@
 #!/bin/bash
 # Every option a tool accepts is in its --help, and every option --help
-# lists is accepted: for each of the five tools, the options of its
-# getopt_long table, as its hidden --list-options prints them (the sixth,
-# lsph-ensemble, likewise) (lsph-run:
+# lists is accepted: for each of the six tools, the options of its
+# getopt_long table, as its hidden --list-options prints them (lsph-run:
 # generated from the table of libcore/include/lsph/run_controls.h, like its
-# --help; lsph-seed, lsph-dem2bnd, lsph-post, lsph-case: from their option
-# tables in libcore (source/seed_cli.c, terrain/dem2bnd_cli.c,
-# report/post_cli.c, source/case_cli.c; seed's and case's material options
-# from the material table), like their --help; lsph-ensemble:
-# tool_list_options over its own table), against the
-# options named at the head of --help's option lines.
+# --help; lsph-seed, lsph-dem2bnd, lsph-post, lsph-case, lsph-ensemble:
+# from their option tables in libcore (source/seed_cli.c,
+# terrain/dem2bnd_cli.c, report/post_cli.c, source/case_cli.c,
+# ensemble/ensemble_cli.c; seed's and case's material options from the
+# material table), like their --help), against the options named at the
+# head of --help's option lines.
 #
 # An option line of --help starts with 2 to 8 spaces and '-' (a continuation
 # line is indented further, to the text's column); its head, where the

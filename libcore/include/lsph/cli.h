@@ -29,7 +29,7 @@ int lsph_cli_numbers(const char *option, const char *text, double *v, int max, i
 
 /* One option of a tool's table. */
 typedef struct lsph_cli_option {
-  const char *name; /* long name without "--" */
+  const char *name; /* long name without "--"; NULL: the letter alone ("-o") */
   int letter;       /* short option, 0: none */
   int arg;          /* 1: takes a value */
   int id;           /* what the parse step gives for it (the letter, when there is one) */
@@ -40,8 +40,9 @@ typedef struct lsph_cli_option {
                        ("--help, --version") */
 } lsph_cli_option;
 
-/* getopt_long's tables of the n options: lopts has n + 1 entries, shorts
- * 2 n + 2 characters. Resets getopt (optind 0, opterr 0) for a parse. */
+/* getopt_long's tables of the n options: lopts has n + 1 entries (the
+ * long names, then a zero row), shorts 2 n + 2 characters. Resets getopt
+ * (optind 0, opterr 0) for a parse. */
 struct option;
 void lsph_cli_start(const lsph_cli_option *o, size_t n, struct option *lopts, char *shorts);
 /* The next option of argv: LSPH_OK with *id and *arg (*id 0 at the end:
@@ -50,14 +51,14 @@ void lsph_cli_start(const lsph_cli_option *o, size_t n, struct option *lopts, ch
 int lsph_cli_next(int argc, char **argv, const struct option *lopts, const char *shorts, int *id,
                   const char **arg, lsph_error *e);
 
-/* "--name" a line, and "-x" after it for a letter: the hidden
- * --list-options (tests/cli/help_options.sh). NULL when out of memory; the
- * caller frees it. */
+/* "--name" a line, and "-x" after it for a letter (alone for a letter
+ * alone): the hidden --list-options (tests/cli/help_options.sh). NULL when
+ * out of memory; the caller frees it. */
 char *lsph_cli_list(const lsph_cli_option *o, size_t n);
-/* --help's lines of the n options into t: "  -x, --name META" (or, with
- * indent, "      --name META" for an option without a letter), the text at
- * column (after two spaces when the head reaches it), its later lines at
- * the column too. */
+/* --help's lines of the n options into t: "  -x, --name META" ("  -x META"
+ * for a letter alone; or, with indent, "      --name META" for an option
+ * without a letter), the text at column (after two spaces when the head
+ * reaches it), its later lines at the column too. */
 void lsph_cli_help_lines(lsph_text *t, const lsph_cli_option *o, size_t n, int column,
                          int indent);
 /* A whole --help: intro, the option lines (lsph_cli_help_lines), outro.

@@ -225,6 +225,11 @@ typedef struct lsph_calibrate_result {
  * no member finished. */
 int lsph_ensemble_calibrate(const lsph_calibrate_options *o, lsph_calibrate_result *r,
                             const lsph_log *lg, lsph_error *e);
+/* The one summary line of a search (no newline): "best CSI 0.8123 at
+ * friction_angle 31.2 (member 014; 40 evaluations, 1 failed, 3 within the
+ * margin; neldermead)", or the run-out's error for a run-out target. NULL
+ * when out of memory; the caller frees it. */
+char *lsph_calibrate_summary(const lsph_calibrate_result *r);
 
 #ifdef __cplusplus
 }
