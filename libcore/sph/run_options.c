@@ -188,8 +188,9 @@ static int cross_checks(lsph_run_options *o, const int *given, lsph_error *e) {
 int lsph_run_options_parse(int argc, char **argv, lsph_run_options *o, lsph_error *e) {
   lsph_run_options_init(o);
   struct option lopts[NROWS + 1];
-  char shorts[2 * NROWS + 1];
+  char shorts[2 * NROWS + 2];
   size_t nl = 0, ns = 0;
+  shorts[ns++] = ':'; /* a missing value: ':' (lsph_cli_next) */
   for (size_t i = 0; i < NROWS; i++) {
     const lsph_run_control *r = &rows[i];
     if (!r->option) continue;
@@ -205,28 +206,25 @@ int lsph_run_options_parse(int argc, char **argv, lsph_run_options *o, lsph_erro
   shorts[ns] = 0;
   int given[NROWS];
   memset(given, 0, sizeof given);
-  int ch;
+  int ch, rc;
+  const char *arg;
   opterr = 0;
   optind = 0; /* glibc: start afresh (a second parse in one process) */
-  while ((ch = getopt_long(argc, argv, shorts, lopts, NULL)) != -1) {
-    const char *on = optind > 1 ? argv[optind - 1] : "option";
+  /* "unknown option '--x'", "unknown option '-x'", "option '--x' needs a value" */
+  while (!(rc = lsph_cli_next(argc, argv, lopts, shorts, &ch, &arg, e)) && ch) {
     size_t i = NROWS;
     if (ch >= 256) i = (size_t)(ch - 256);
     else
       for (size_t k = 0; k < NROWS; k++)
         if (rows[k].option && rows[k].letter == ch) i = k;
-    if (i == NROWS) {
-      if (optopt && optopt < 256)
-        return lsph_fail(e, LSPH_EUSAGE, "unknown option '-%c'", optopt);
-      return lsph_fail(e, LSPH_EUSAGE, "unknown or incomplete option '%s'", on);
-    }
-    int rc = set_value(&rows[i], optarg, o, e);
+    if (i == NROWS) return lsph_fail(e, LSPH_EUSAGE, "unknown option '-%c'", ch); /* not reached */
+    rc = set_value(&rows[i], arg, o, e);
     if (rc) return rc;
     given[i] = 1;
     if (rows[i].kind >= LSPH_RC_HELP) return LSPH_OK;
   }
-  int rc = cross_checks(o, given, e);
   if (rc) return rc;
+  if ((rc = cross_checks(o, given, e))) return rc;
   if (optind < argc) o->rq.input = argv[optind++];
   if (optind < argc) return lsph_fail(e, LSPH_EUSAGE, "unexpected argument '%s'", argv[optind]);
   if (o->rq.resume && o->rq.input)

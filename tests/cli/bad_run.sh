@@ -80,7 +80,8 @@ refused $P "poisson ratio 0.5" 2 "--poisson-ratio: 0.5 is not in \[0, 0.49\]" "$
 refused $P "shear modulus 0" 2 "--shear-modulus: 0 Pa is not in \(0, 1e12\]" "$G" --time 1 --rheology elastoplastic --shear-modulus 0 -q -o o.h5
 refused $P "basal friction 90" 2 "--basal-friction-angle: 90 degrees is not in \[0, 90\)" "$G" --time 1 --rheology elastoplastic --basal-friction-angle 90 -q -o o.h5
 refused $P "ep damping 5" 2 "--ep-damping: 5 is not in \[0, 4\]" "$G" --time 1 --rheology elastoplastic --ep-damping 5 -q -o o.h5
-refused $P "unknown option" 2 "unknown" "$G" --time 1 --bogus -q -o o.h5
+refused $P "unknown option" 2 "unknown option '--bogus'" "$G" --time 1 --bogus -q -o o.h5
+refused $P "option without value" 2 "option '--cfl' needs a value" "$G" -q -o o.h5 --time 1 --cfl
 refused $P "two inputs" 2 "unexpected argument" "$G" "$G" --time 1 -q -o o.h5
 refused $P "output is the input" 2 "would overwrite the input" "$G" --time 0.01 -q -o "$G"
 refused $P "resume missing" 1 "nothere.h5" --resume "$I/nothere.h5" --time 0.01 -q -o o.h5

@@ -57,7 +57,7 @@ int main(void) {
   lsph_error e;
   int rc = parse(&o, &e, "in.h5", "--time", "2.5", "--cfl", "0.3", "--rheology", "elastoplastic",
                  "--no-terrain-hold", "-j", "3", "--integrator=pc", "--until-rest=x", (char *)NULL);
-  CHECK(rc == LSPH_EUSAGE && !strcmp(e.msg, "unknown or incomplete option '--until-rest=x'"),
+  CHECK(rc == LSPH_EUSAGE && !strcmp(e.msg, "unknown option '--until-rest=x'"),
         "a flag given a value: %d '%s'", rc, e.msg);
   rc = parse(&o, &e, "in.h5", "--time", "2.5", "--cfl", "0.3", "--rheology", "elastoplastic",
              "--no-terrain-hold", "-j", "3", "--integrator=pc", "--delta", "plain", "--delta-x", "0.2", "-q",
@@ -94,7 +94,11 @@ int main(void) {
   REFUSED("--kernel: 'gauss' is not cubic or wendland", "--time", "1", "--kernel", "gauss");
   REFUSED("--rheology: 'mohr' is not cross, bingham, newtonian or elastoplastic", "--time", "1",
           "--rheology", "mohr");
-  REFUSED("unknown or incomplete option '--rest'", "--time", "1", "--rest", "1");
+  REFUSED("unknown option '--rest'", "--time", "1", "--rest", "1"); /* --rest-*: ambiguous */
+  REFUSED("unknown option '--bogus'", "--time", "1", "--bogus");
+  REFUSED("option '--kernel' needs a value", "--time", "1", "--kernel");
+  REFUSED("option '-o' needs a value", "--time", "1", "-o");
+  REFUSED("option '--output' needs a value", "--time", "1", "--output");
   REFUSED("unknown option '-x'", "--time", "1", "-x");
   REFUSED("give --time or --until-rest, not both", "--time", "1", "--until-rest");
   REFUSED("give --time S, --until-rest or --max-steps N", "in.h5");
