@@ -1,6 +1,6 @@
 # libcore: the shared library every tool is a thin main over. Each wing
-# (io, terrain, source, sph, report) appends its files to lsph_sources; the
-# wings depend only on the ones listed before them.
+# (io, terrain, source, sph, run, report, ensemble) appends its files to
+# lsph_sources; the wings depend only on the ones listed before them.
 lsph_inc = include_directories('include')
 lsph_sources = files('status.c', 'checked.c', 'log.c', 'particles.c', 'grid.c', 'version.c', 'text.c',
   'cli.c',
@@ -11,6 +11,7 @@ subdir('io')
 subdir('terrain')
 subdir('source')
 subdir('sph')
+subdir('run')
 subdir('report')
 subdir('ensemble')
 
@@ -18,7 +19,7 @@ lsph_deps = [m_dep, gdal_dep, hdf5_dep, openmp_dep, embree_dep, cgal_dep,
              gmp_dep, mpfr_dep, nlopt_dep]
 
 libcore = library('lsph', lsph_sources + lsph_cpp_sources,
-  include_directories: lsph_inc,
+  include_directories: [lsph_inc, lsph_sph_inc],
   dependencies: lsph_deps,
   install: true)
 

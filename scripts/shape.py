@@ -18,9 +18,12 @@ Lines are counted as `wc -l` counts them.
 
 A header's owner is the directory of the file that defines the functions
 it declares (lsph/X.h: the libcore file that defines lsph_* names declared
-there at column 0); a local include ("state.h") is owned by the including
-directory; a header that defines nothing (inline only) is owned by the
-directory named in OWNER_HEADER_ONLY.
+there at column 0); a local include ("state.h") is owned by the directory
+that holds it: the including file's own, else the one other libcore
+directory that has a file of that name (the run wing reads the core's
+private headers, sph/state.h, through the build's include path); a header
+that defines nothing (inline only) is owned by the directory named in
+OWNER_HEADER_ONLY.
 """
 import os
 import re
@@ -28,9 +31,11 @@ import sys
 
 DIRS = ["libcore", "tools", "tests/unit", "tests/fuzz"]
 EXTS = (".c", ".h", ".cpp")
-WINGS = ["top", "io", "terrain", "source", "sph", "report", "ensemble"]
+WINGS = ["top", "io", "geometry", "terrain", "source", "sph", "run", "report", "ensemble"]
 # Inline-only public headers: who they belong to by what they hold.
-OWNER_HEADER_ONLY = {"hydrostatic.h": "source", "material_values.h": "top"}
+OWNER_HEADER_ONLY = {"hydrostatic.h": "source", "material_values.h": "top",
+                     # the controls, of which solver.h makes the core's struct
+                     "run_controls.h": "sph"}
 
 START = re.compile(r"^[A-Za-z_]")
 NOT_START = re.compile(r"^(typedef|struct\s+\w+\s*\{|enum|union|extern\s+\"C\"\s*\{|namespace|using|template)")
@@ -139,7 +144,12 @@ def header_owners(root):
 def includes(root):
     owners = header_owners(root)
     inc_re = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
-    rows = ["top", "io", "terrain", "source", "sph", "report", "include", "tools"]
+    rows = WINGS + ["include", "tools"]
+    local = {}  # a private header's name -> the libcore directories holding one
+    for rel in sources(root):
+        w = wing_of(rel)
+        if rel.startswith("libcore/") and w not in ("include", "top"):
+            local.setdefault(os.path.basename(rel), set()).add(w)
     count = {r: {} for r in rows}
     edges = []
     for rel in sources(root):
@@ -157,8 +167,11 @@ def includes(root):
                 owner = "tools"
             elif "/" in target:  # generated, e.g. report/plots_config.h
                 owner = target.split("/")[0]
-            else:
+            elif w in local.get(target, {w}):
                 owner = w
+            else:
+                held = sorted(local[target])
+                owner = held[0] if len(held) == 1 else "/".join(held)
             count[w][owner] = count[w].get(owner, 0) + 1
             if owner != w and owner != "top":
                 edges.append((rel, target, owner))

@@ -7,7 +7,7 @@
 #include <stdarg.h>
 #include <string.h>
 
-#include "../../libcore/sph/controls_io.h"
+#include "../../libcore/run/controls_io.h"
 #include "lsph/run_options.h"
 #include "test_util.h"
 

@@ -31,7 +31,7 @@
 #include <unistd.h>
 
 #include "lsph/box.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "test_util.h"
 
 /* Resident bytes now. */

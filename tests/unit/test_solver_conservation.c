@@ -8,7 +8,7 @@
 #include <stdlib.h>
 
 #include "lsph/box.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "test_util.h"
 
 static double rnd(unsigned *s) {

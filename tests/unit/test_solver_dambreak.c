@@ -19,7 +19,7 @@
 #include <string.h>
 
 #include "lsph/box.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "test_util.h"
 
 #define NREF 64

@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "lsph/box.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "test_util.h"
 
 static const double a = 0.2, dp = 0.02, g = 9.81;

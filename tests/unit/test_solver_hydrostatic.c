@@ -5,7 +5,7 @@
 #include <stdlib.h>
 
 #include "lsph/box.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "test_util.h"
 
 int main(void) {

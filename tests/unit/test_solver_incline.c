@@ -31,7 +31,7 @@
 #include <string.h>
 
 #include "lsph/box.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "test_util.h"
 
 static const double dp = 0.05, theta = 30, rho0 = 2000, mu_b = 10, g = 9.81;

@@ -17,7 +17,7 @@
 #include "lsph/grid.h"
 #include "lsph/pipefile.h"
 #include "lsph/seed.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "lsph/terrain.h"
 #include "test_util.h"
 

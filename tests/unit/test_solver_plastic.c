@@ -29,7 +29,7 @@
 #include <stdlib.h>
 
 #include "lsph/box.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "test_util.h"
 
 static const double g = 9.81, rho0 = 2000;

@@ -21,7 +21,7 @@
 
 #include "lsph/box.h"
 #include "lsph/pipefile.h"
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "test_util.h"
 
 static const double a = 0.1, dp = 0.1 / 16, g = 9.81;

@@ -8,7 +8,7 @@
 
 #include <stddef.h>
 
-#include "lsph/solver.h"
+#include "lsph/run.h"
 #include "lsph/status.h"
 
 #ifdef __cplusplus

@@ -3,8 +3,9 @@
  * Mohr-Coulomb yield stress, Adami walls with the friction boundary, and the
  * predictor-corrector of the paper (eqs 4-28), in 2D and 3D.
  *
- * Two levels: lsph_sim runs a scene held in memory (tests, other tools);
- * lsph_run_file reads a seeded pipeline file, runs it and writes /run. */
+ * Two levels: lsph_sim (here, the numerical core, sph/) runs a scene held
+ * in memory (tests, other tools); lsph/run.h's lsph_run_file, in the run
+ * wing (run/), reads a seeded pipeline file, runs it and writes /run. */
 #ifndef LSPH_SOLVER_H
 #define LSPH_SOLVER_H
 
@@ -45,10 +46,6 @@ enum lsph_viscous_form { LSPH_VISCOUS_STRESS = 0, LSPH_VISCOUS_MORRIS = 1 };
 enum lsph_integrator { LSPH_INTEGRATOR_PC = 0, LSPH_INTEGRATOR_PEC = 1 };
 enum lsph_dt_limit { LSPH_DT_CFL = 0, LSPH_DT_VISCOUS = 1, LSPH_DT_FORCE = 2 };
 
-/* lsph_run_file warns once when the terrain holds more than this share of
- * the fluid in one step (docs/solver.md, "Terrain that holds"). */
-#define LSPH_TERRAIN_HELD_WARN 0.01
-
 /* The artificial viscosity's alpha for the elasto-plastic model (lsph-run
  * takes it when --alpha is not given): 1, as in elasto-plastic SPH for soils
  * (Bui et al. 2008); with the paper's 0.1 the elastic waves of a mass at
@@ -57,7 +54,8 @@ enum lsph_dt_limit { LSPH_DT_CFL = 0, LSPH_DT_VISCOUS = 1, LSPH_DT_FORCE = 2 };
 
 /* Every physical and numerical control, one member per C row of the table
  * in lsph/run_controls.h (which gives each its default, range, units and
- * meaning); lsph_solver_defaults gives the defaults (the paper's values).
+ * meaning); lsph/run.h's lsph_solver_defaults gives the defaults (the
+ * paper's values).
  * Zero in the "auto" fields (h_factor, c0, h_max, shear_modulus) means:
  * derive from the scene; basal_friction_deg < 0: the material's. */
 #define LSPH_RC_MEMBER(kind, member, ...) LSPH_RC_TYPE_##kind member;
@@ -67,8 +65,6 @@ typedef struct lsph_solver_controls {
 } lsph_solver_controls;
 #undef LSPH_RC_MEMBER
 #undef LSPH_RC_NO_MEMBER
-
-void lsph_solver_defaults(lsph_solver_controls *c);
 
 /* ---- a scene in memory ---- */
 
@@ -149,54 +145,6 @@ int lsph_sim_stats_get(lsph_sim *s, lsph_sim_stats *st, lsph_error *e);
 /* Mean pressure of the fluid particles whose position lies within radius r
  * of (x, y, z); NaN if none. For tests and probes. */
 double lsph_sim_probe_pressure(const lsph_sim *s, double x, double y, double z, double r);
-
-/* ---- a pipeline file ---- */
-
-typedef struct lsph_run_request {
-  const char *input;        /* seeded file, "-" for stdin (ignored with resume) */
-  const char *output;       /* run file, "-" for stdout */
-  const char *resume;       /* a checkpoint or run file to continue, or NULL */
-  const char *checkpoint;   /* where checkpoints go, NULL for none */
-  double checkpoint_every;  /* s of wall time between checkpoints (0: none) */
-  int threads;              /* OpenMP threads, 0: the default */
-  int dry_run;              /* estimate only, write nothing */
-  volatile sig_atomic_t *stop; /* set by a signal handler: checkpoint and stop */
-  int argc;
-  char *const *argv;        /* for the file's history */
-  const char *program;
-} lsph_run_request;
-
-typedef struct lsph_run_summary {
-  size_t fluid, boundary, active_boundary;
-  /* dry run: the peak resident memory expected, bytes, and its parts: the
-   * process before the file (libraries), the sim (lsph_sim_memory), the
-   * file images and copies at the peak (docs/performance.md, "Memory") */
-  double memory_bytes, memory_base, memory_sim, memory_file;
-  int memory_at_end;        /* the peak is the output's save (else the load) */
-  double memory_short;      /* the peak of a short run (a few reorders): the
-                               fluid's boundary lists as first written */
-  double h, c0, h_max, dt0;
-  double est_steps, est_seconds; /* dry run: estimated steps and wall time */
-  double est_step_first, est_step_rest; /* dry run: s, the first step (a reorder and
-                                           a list build), the mean of those after it */
-  int dim;                  /* 2 or 3 */
-  double dp;                /* m, the file's particle spacing */
-  int dt0_limit;            /* enum lsph_dt_limit of the first step */
-  /* dry run: the release's mean thickness normal to the terrain, in
-   * particles (lsph_release_particles_across), and that normal */
-  double release_particles, release_normal[3];
-  double end_time;
-  long steps;
-  char status[256];         /* completed, rest, or the guard message */
-} lsph_run_summary;
-
-/* With resume, the physics controls come from the file; c supplies only the
- * stopping and output controls (the RUN group of lsph/run_controls.h).
- * A blow-up returns LSPH_EBLOWUP ("FILE: blow-up at step ...; last good
- * state (t = T s) kept in OUT"), with the last good state written to OUT as
- * the last snapshot and the guard's line as /run/status and sum->status. */
-int lsph_run_file(const lsph_run_request *rq, const lsph_solver_controls *c,
-                  const lsph_log *lg, lsph_run_summary *sum, lsph_error *e);
 
 #ifdef __cplusplus
 }

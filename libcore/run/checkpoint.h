@@ -23,8 +23,9 @@ int sph_checkpoint_write_columns(const lsph_sim *s, int group, lsph_file *f, con
                                  lsph_error *e);
 int sph_checkpoint_read_columns(lsph_sim *s, int group, lsph_file *f, const char *path,
                                 lsph_error *e);
-/* rest.c: the rest economy's part (GROUP), written when it is on; read only
- * when the resumed run has it on, else every particle starts free */
+/* rest_checkpoint.c: the rest economy's part (GROUP), written when it is
+ * on; read only when the resumed run has it on, else every particle starts
+ * free */
 int sph_rest_checkpoint_write(const lsph_sim *s, lsph_file *f, const char *group,
                               lsph_error *e);
 int sph_rest_checkpoint_read(lsph_sim *s, lsph_file *f, const char *group, lsph_error *e);

@@ -14,6 +14,7 @@
 #include "controls_io.h"
 #include "lsph/accuracy.h"
 #include "lsph/pipefile.h"
+#include "lsph/run.h"
 #include "series.h"
 #include "lsph/heightfield.h"
 #include "state.h"
