@@ -1,5 +1,5 @@
-# libcore: the shared library every tool is a thin main over. Each wing
-# (io, terrain, source, sph, run, report, ensemble) appends its files to
+# libcore: the shared library every tool is a thin main over. Each wing (io,
+# geometry, terrain, source, sph, run, report, ensemble) appends its files to
 # lsph_sources; the wings depend only on the ones listed before them.
 lsph_inc = include_directories('include')
 lsph_sources = files('status.c', 'checked.c', 'log.c', 'particles.c', 'grid.c', 'version.c', 'text.c',
@@ -8,6 +8,7 @@ lsph_sources = files('status.c', 'checked.c', 'log.c', 'particles.c', 'grid.c', 
 lsph_cpp_sources = []
 
 subdir('io')
+subdir('geometry')
 subdir('terrain')
 subdir('source')
 subdir('sph')

@@ -1,4 +1,4 @@
-# io wing: appends its C files to lsph_sources (C++ only in terrain/cgal_shim.cpp).
+# io wing: appends its C files to lsph_sources (C++ only in geometry/cgal_shim.cpp).
 
 lsph_sources += files('pipefile.c')
 lsph_sources += files('gis_write.c')
