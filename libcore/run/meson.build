@@ -3,5 +3,5 @@
 # attributes of the controls, lsph-run's options and dry run, and the
 # ladder's accuracy table. Appends its C files to lsph_sources; reads the
 # core's private headers (state.h, ...) through lsph_sph_inc.
-lsph_sources += files('series.c', 'controls_io.c', 'run_options.c', 'dry_run.c', 'checkpoint.c',
-  'rest_checkpoint.c', 'xdmf.c', 'solver.c', 'accuracy.c')
+lsph_sources += files('series.c', 'controls_io.c', 'run_options.c', 'dry_run.c',
+  'dry_run_estimate.c', 'checkpoint.c', 'rest_checkpoint.c', 'xdmf.c', 'solver.c', 'accuracy.c')
