@@ -60,7 +60,7 @@ objs=()
 for src in libcore/status.c libcore/checked.c libcore/log.c libcore/particles.c libcore/grid.c \
            libcore/version.c libcore/keyvalue.c libcore/text.c libcore/cli.c libcore/io/pipefile.c \
            libcore/source/material.c \
-           libcore/terrain/mesh_io.c tools/tool_common.c; do
+           libcore/geometry/mesh_io.c tools/tool_common.c; do
   o="$out/obj/$(echo "${src%.c}" | tr / _).o"
   if [ ! -f "$o" ] || [ "$src" -nt "$o" ]; then
     say "compiling $src"
@@ -71,10 +71,10 @@ for src in libcore/status.c libcore/checked.c libcore/log.c libcore/particles.c 
 done
 # the CGAL shim only for the version string, not instrumented
 shim="$out/obj/cgal_shim.o"
-if [ ! -f "$shim" ] || [ libcore/terrain/cgal_shim.cpp -nt "$shim" ]; then
+if [ ! -f "$shim" ] || [ libcore/geometry/cgal_shim.cpp -nt "$shim" ]; then
   say "compiling the CGAL shim (slow)"
   clang++ -O1 -std=c++17 -frounding-math -DCGAL_USE_GMPXX=1 -Ilibcore/include \
-    -c libcore/terrain/cgal_shim.cpp -o "$shim"
+    -c libcore/geometry/cgal_shim.cpp -o "$shim"
 fi
 objs+=("$shim")
 

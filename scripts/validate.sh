@@ -28,7 +28,7 @@ usage() {
   echo "  --run-options OPTS  more lsph-run options for every run (e.g. '--integrator pec')" >&2
   echo "  --update-doc  write the generated table into docs/validation.md, the" >&2
   echo "                charts to docs/img/validation-*.png and the dry run's" >&2
-  echo "                accuracy table to libcore/sph/accuracy_table.h" >&2
+  echo "                accuracy table to libcore/run/accuracy_table.h" >&2
   echo "  --report-only no runs: tables and charts again from DIR/results.csv" >&2
 }
 
@@ -377,7 +377,7 @@ if ((update_doc)); then
     --doc "$src/docs/validation.md"
   # the dry run's accuracy table, from the same rows (tests/unit/test_accuracy.c
   # checks the two agree; rebuild for lsph-run to use it)
-  "$py" "$src/scripts/validation/accuracy_table.py" "$csv" "$src/libcore/sph/accuracy_table.h"
+  "$py" "$src/scripts/validation/accuracy_table.py" "$csv" "$src/libcore/run/accuracy_table.h"
 fi
 echo "validate: $out/results.csv, $out/summary.md, $out/validation-*.png ($(($(date +%s) - start)) s)" >&2
 # Exit status from the finest default runs (summarise.py writes the verdict).

@@ -1,5 +1,5 @@
 /* The validation ladder's run-out accuracy against resolution, for the dry
- * run's table (libcore/sph/accuracy.c includes this file, and only it).
+ * run's table (libcore/run/accuracy.c includes this file, and only it).
  *
  * GENERATED: do not edit by hand. scripts/validate.sh --update-doc writes it
  * (scripts/validation/accuracy_table.py RESULTS.csv THIS_FILE) from the

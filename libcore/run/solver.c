@@ -126,7 +126,7 @@ static int write_run(run_ctx *r, const char *status, int final, lsph_error *e) {
 }
 
 /* The run file, with what its XDMF sidecar reads, and beside a file on disk
- * the sidecar itself (libcore/sph/xdmf.c). */
+ * the sidecar itself (libcore/run/xdmf.c). */
 static int save(run_ctx *r, const char *path, lsph_error *e) {
   const char **g = malloc((r->ngroups + 1) * sizeof *g);
   double *t = malloc((r->ngroups + 1) * sizeof *t);

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Write the dry run's accuracy table (libcore/sph/accuracy_table.h, read by
-libcore/sph/accuracy.c) from the validation ladder's results.csv, the one
+"""Write the dry run's accuracy table (libcore/run/accuracy_table.h, read by
+libcore/run/accuracy.c) from the validation ladder's results.csv, the one
 that gives docs/validation.md its generated results table.
 
 Usage: accuracy_table.py RESULTS.csv OUT.h [--date YYYY-MM-DD]
@@ -27,7 +27,7 @@ SHORT = 1.8  # the short regime's largest aspect ratio (Lube et al. 2005)
 
 HEADER = """\
 /* The validation ladder's run-out accuracy against resolution, for the dry
- * run's table (libcore/sph/accuracy.c includes this file, and only it).
+ * run's table (libcore/run/accuracy.c includes this file, and only it).
  *
  * GENERATED: do not edit by hand. scripts/validate.sh --update-doc writes it
  * (scripts/validation/accuracy_table.py RESULTS.csv THIS_FILE) from the

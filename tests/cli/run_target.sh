@@ -5,7 +5,7 @@
 # validation ladder reached (exit 4, none), a file coarser than the ladder
 # ran (no error given, exit 3), and bad values of E (exit 2, nothing on
 # stdout). The numbers checked are those of the ladder's table
-# (libcore/sph/accuracy.c): the bound at 40 particles across is a = 1.5's
+# (libcore/run/accuracy.c): the bound at 40 particles across is a = 1.5's
 # column interpolated at 40 (3.07%), at 8 a = 0.5's 10.03% at 16;
 # 5% is met from 17.2 particles across.
 set -u

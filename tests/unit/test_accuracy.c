@@ -68,7 +68,7 @@ static int split_row(char *line, char **field, int max) {
   return n;
 }
 
-/* The table (libcore/sph/accuracy_table.h, generated) is docs/validation.md's:
+/* The table (libcore/run/accuracy_table.h, generated) is docs/validation.md's:
  * every row of the doc's generated results table of its kind (column, 2D,
  * cubic/a=A with A <= 1.8, runout) is in the table, once, and every table
  * row is in the doc, with the run-out and the reference the doc prints (3

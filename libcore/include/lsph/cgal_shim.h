@@ -1,4 +1,4 @@
-/* The C API of the CGAL shim (libcore/terrain/cgal_shim.cpp, the only C++ in
+/* The C API of the CGAL shim (libcore/geometry/cgal_shim.cpp, the only C++ in
  * the tree). Exceptions never cross it: failures come back as a status. */
 #ifndef LSPH_CGAL_SHIM_H
 #define LSPH_CGAL_SHIM_H

@@ -4,7 +4,7 @@
  * defaults (lsph_solver_defaults), lsph-run's getopt_long table, its --help
  * text, the parsing and range checks of lsph_run_options_parse
  * (lsph/run_options.h), the attributes of /run that keep a run's controls
- * (sph/controls_io.c) and which controls a resumed run takes from its file
+ * (run/controls_io.c) and which controls a resumed run takes from its file
  * (the group column). A row is
  *
  *   X(kind, member, option, letter, meta, dflt, lo, hi, bounds, units, group, file, help)

@@ -2,7 +2,7 @@
  * (report_format.c), the pictures' gnuplot variables (plots.c), a study's
  * samples, Makefile and Slurm script (ensemble/sample.c), lsph-seed's
  * --help (source/seed_cli.c); and the short form of numbers and ranges of
- * options' messages and help (sph/run_options.c, source/material.c). */
+ * options' messages and help (run/run_options.c, source/material.c). */
 #ifndef LSPH_TEXT_H
 #define LSPH_TEXT_H
 
