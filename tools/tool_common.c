@@ -1,5 +1,6 @@
 #include "tool_common.h"
 
+#include <malloc.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -18,6 +19,12 @@ void tool_init(const char *name) {
   /* a reader that closes the pipe early gives a write error we report,
      not a silent death */
   signal(SIGPIPE, SIG_IGN);
+  /* blocks of 1 MiB and more from mmap, always: glibc raises its threshold
+     to the largest block freed (up to 32 MiB), and then an in-memory file
+     image that grows, and its serialised copy, come from the heap, where
+     every copy the growth leaves stays resident (lsph-run's peak at the
+     save of a 3D dam break: 237 MiB, 204 with this; docs/performance.md) */
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
 }
 const char *tool_program(void) { return program; }
 

@@ -110,7 +110,9 @@ char *lsph_run_dry_run_report(const lsph_run_summary *sum, const lsph_solver_con
           "                    the process before it %.1f; %.1f MiB for a short run\n"
           "                    (the fluid's boundary lists as the first build wrote them)\n",
           sum->memory_bytes / 1048576.0, sum->memory_sim / 1048576.0,
-          sum->memory_file / 1048576.0, sum->memory_at_end ? "at the save" : "at the load",
+          sum->memory_file / 1048576.0, sum->memory_when == 2   ? "at the save, the sim freed"
+          : sum->memory_when == 1 ? "in the step loop"
+                                  : "at the load",
           sum->memory_base / 1048576.0, sum->memory_short / 1048576.0);
   fprintf(f, "estimated steps:    %.0f to t = %g s%s\n", sum->est_steps, sum->end_time,
           c->until_rest ? " (the --max-time cap)" : "");

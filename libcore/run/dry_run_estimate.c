@@ -19,12 +19,13 @@ static double resident_now(void) {
 }
 
 /* The peak resident memory of the run (docs/performance.md, "Memory"):
- * the process as it was before the file (libraries, HDF5), the sim's
- * pages (lsph_sim_memory), and the larger of the file's two peaks. At the
- * load the image is held once by HDF5's core driver while the scene's
- * copies (lsph_fluid, lsph_boundary) are read and the sim is built from
- * them (opening it holds the image twice, before the sim). At the end the
- * output's image is held twice (lsph_file_save serialises a copy): the
+ * the process as it was before the file (libraries, HDF5) and the largest
+ * of three moments. At the load the image is held once by HDF5's core
+ * driver while the scene's copies (lsph_fluid, lsph_boundary) are read and
+ * the sim is built from them (opening it holds the image twice, before the
+ * sim). In the step loop the sim's pages (lsph_sim_memory), the input's
+ * image and the maxima's grids are held. At the save the sim has been freed
+ * and the output's image is held twice (lsph_file_save serialises a copy): the
  * input's, every snapshot and the final state (a fluid record each with
  * its absolute position, and the stress of the elasto-plastic model), the
  * checkpoint's columns, the sidecar's ids and boundary positions
@@ -60,7 +61,10 @@ static void dry_run_memory(run_ctx *r) {
   double grid = r->max.on ? (double)r->max.elev.nx * (double)r->max.elev.ny * 8.0 : 0.0;
   double out = image + (snaps + 1) * nf * record + nf * 8.0 * (columns + 1 + 3) +
                (nf * 8.0 + nb * 4 * 8.0) + 4 * grid;
-  double end = 2 * out + 5 * grid + sim;
+  /* the save: the sim freed before it (solver.c, release_sim) */
+  double end = 2 * out + 5 * grid;
+  /* the step loop: the input's image, the maxima and the sim */
+  double loop = image + 5 * grid + sim;
   /* the rest of the process: what it holds now (libraries, HDF5 and the
    * OpenMP threads once started, the image, the maxima and the sim's
    * pages written so far) less what is counted; the RSS at the start if
@@ -70,12 +74,15 @@ static void dry_run_memory(run_ctx *r) {
                  5 * grid;
   if (other > base) base = other;
   sum->memory_base = base;
-  sum->memory_sim = sim;
-  sum->memory_at_end = end > load;
-  sum->memory_file = (end > load ? end : load) - sim;
-  sum->memory_bytes = sum->memory_base + sim + sum->memory_file;
+  const int when = end > load && end > loop ? 2 : loop > load ? 1 : 0;
+  const double peak = when == 2 ? end : when == 1 ? loop : load;
+  sum->memory_when = when;
+  sum->memory_sim = when == 2 ? 0.0 : sim;
+  sum->memory_file = peak - sum->memory_sim;
+  sum->memory_bytes = sum->memory_base + peak;
   /* a short run: the fluid's boundary lists as the first build wrote them */
-  sum->memory_short = sum->memory_bytes - sim + (double)lsph_sim_memory(s, 2);
+  sum->memory_short = sum->memory_base +
+                      (when == 2 ? end : peak - sim + (double)lsph_sim_memory(s, 2));
 }
 
 /* The dry run: the memory the run takes, and its steps and wall time from

@@ -127,7 +127,7 @@ static int write_run(run_ctx *r, const char *status, int final, lsph_error *e) {
 
 /* The run file, with what its XDMF sidecar reads, and beside a file on disk
  * the sidecar itself (libcore/run/xdmf.c). */
-static int save(run_ctx *r, const char *path, lsph_error *e) {
+static int save(run_ctx *r, const char *path, double t_final, lsph_error *e) {
   const char **g = malloc((r->ngroups + 1) * sizeof *g);
   double *t = malloc((r->ngroups + 1) * sizeof *t);
   if (!g || !t) {
@@ -136,7 +136,7 @@ static int save(run_ctx *r, const char *path, lsph_error *e) {
   }
   size_t k = 0;
   for (; k < r->ngroups; k++) g[k] = r->groups[k], t[k] = r->times[k];
-  if (lsph_file_has(r->f, "/run/final")) g[k] = "/run/final", t[k] = r->s->time, k++;
+  if (lsph_file_has(r->f, "/run/final")) g[k] = "/run/final", t[k] = t_final, k++;
   sph_xdmf_layout lay;
   int rc = sph_xdmf_datasets(r->f, k, g, &lay, e);
   if (!rc) rc = lsph_file_save(r->f, path, e);
@@ -147,6 +147,14 @@ static int save(run_ctx *r, const char *path, lsph_error *e) {
   }
   free(g), free(t);
   return rc;
+}
+
+/* Once /run holds the run's last state the sim is done with: freed before
+ * the output is serialised, so that the save's copies of the file image do
+ * not sit beside the particle arrays (the peak resident memory). */
+static void release_sim(run_ctx *r) {
+  lsph_sim_free(r->s);
+  r->s = NULL;
 }
 
 static void free_ctx(run_ctx *r) {
@@ -477,7 +485,9 @@ static int finish_blowup(run_ctx *r, lsph_error *e) {
   double tg = s->have_good ? s->good_time : s->time;
   int wrc = write_snapshot(r, 1, tg, 1, &e2);
   if (!wrc) wrc = write_run(r, msg, 0, &e2);
-  if (!wrc) wrc = save(r, out, &e2);
+  const double t_end = s->time;
+  release_sim(r);
+  if (!wrc) wrc = save(r, out, t_end, &e2);
   if (wrc)
     return lsph_fail(e, LSPH_EBLOWUP, "%s: %s (and the output could not be written: %s)",
                      r->name, msg, e2.msg);
@@ -502,7 +512,9 @@ static int finish(run_ctx *r, const char *status, lsph_error *e) {
               "%zu particles held at rest at the end", 100.0 * s->evals_skipped /
               (s->evals_total > 0 ? s->evals_total : 1.0), s->frozen);
   int rc = write_run(r, status, 1, e);
-  if (!rc) rc = save(r, r->rq->output, e);
+  const double t_end = s->time;
+  release_sim(r);
+  if (!rc) rc = save(r, r->rq->output, t_end, e);
   return rc;
 }
 

@@ -45,7 +45,8 @@ typedef struct lsph_run_summary {
    * process before the file (libraries), the sim (lsph_sim_memory), the
    * file images and copies at the peak (docs/performance.md, "Memory") */
   double memory_bytes, memory_base, memory_sim, memory_file;
-  int memory_at_end;        /* the peak is the output's save (else the load) */
+  int memory_when;          /* the peak: 0 at the load, 1 in the step loop, 2 at
+                               the output's save (the sim freed before it) */
   double memory_short;      /* the peak of a short run (a few reorders): the
                                fluid's boundary lists as first written */
   double h, c0, h_max, dt0;
