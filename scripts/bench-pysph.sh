@@ -3,12 +3,18 @@
 # break of Martin & Moyce 1952 (n^2 = 2): the same particles, the same
 # simulated time, the same threads, each code with its own defaults
 # (docs/benchmark.md says what differs). Runs 2D at three spacings and 3D
-# at two, alternating lsph and PySPH, then a thread-scaling window (1 and
-# N threads) on the largest 2D and 3D case. Leaves in OUTDIR bench.csv (one
-# line a run), summary.tsv and threads.tsv, and the charts bench-error.png,
-# bench-cost.png, bench-memory.png. Prints the summary on stdout; the last
-# line is speedup_vs_pysph_3d=X (fluid particle-steps per second, lsph over
-# PySPH, on the largest 3D case at N threads).
+# at two, alternating lsph and PySPH, then on the largest 2D and 3D case a
+# viscous run (Newtonian, mu = 1 Pa s: lsph's Morris form, PySPH's
+# LaminarViscosity, both Morris et al. 1997) and a thread-scaling window (1
+# and N threads). PySPH's generated extensions are compiled with the flags
+# lsph is built with (-O3 -march=native, through distutils' CFLAGS, in a
+# cache of the run's own: OUTDIR/pysph-home), recorded in environment.txt.
+# Leaves in OUTDIR bench.csv (one line a run), summary.tsv, viscous.tsv and
+# threads.tsv, and the charts bench-error.png, bench-cost.png,
+# bench-memory.png. Prints the summary on stdout; the last line is
+# speedup_vs_pysph_3d=X: PySPH's CPU seconds over lsph's to the same
+# simulated time, on the largest 3D case at N threads (the per-step figures
+# above it).
 #
 #   scripts/bench-pysph.sh [--quick] [-j N] [--out DIR] [--repeat N] [--T T]
 #
@@ -34,7 +40,7 @@ while [ $# -gt 0 ]; do
     --out) [ $# -ge 2 ] || usage; out=$2; shift ;;
     --repeat) [ $# -ge 2 ] || usage; repeat=$2; shift ;;
     --T) [ $# -ge 2 ] || usage; T=$2; shift ;;
-    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) usage ;;
   esac
   shift
@@ -51,6 +57,12 @@ LSPH_SETUP_EXTRA="$extra" scripts/setup.sh
 bin=${LSPH_BUILD:-build}/tools
 "$py" -c 'import pysph' || die "PySPH does not import with $py"
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+# PySPH compiles its equations with distutils, which appends CFLAGS; its
+# cache (~/.pysph, keyed by the source alone) is the run's own, so that
+# every module is compiled with these flags (-frecord-gcc-switches keeps
+# them in the module, for environment.txt)
+pysph_cflags="-O3 -march=native"
+pysph_env=(HOME="$out/pysph-home" CFLAGS="$pysph_cflags -frecord-gcc-switches")
 
 # --- the cases: a = 0.146 m (Koshizuka & Oka's column), dp = a / n
 a=0.146
@@ -64,7 +76,8 @@ done
 t_end=$(awk -v T="$T" -v a=$a -v g=$g 'BEGIN { printf "%.10g", T * sqrt(a / (2 * g)) }')
 t_thr=$(awk -v t="$t_end" 'BEGIN { printf "%.10g", t / 10 }')
 refs=(tests/data/martin_moyce_1952.txt tests/data/koshizuka_oka_1996.txt)
-mkdir -p "$out/cases" "$out/runs"
+rm -rf "$out/pysph-home"
+mkdir -p "$out/cases" "$out/runs" "$out/pysph-home"
 csv=$out/bench.csv
 echo "code,dim,n,dp_m,fluid,boundary,threads,kind,rep,sim_time_s,T,steps,loop_wall_s,wall_per_step_s,particle_steps_per_s,max_rss_kib,rss_bytes_per_particle,Z,Z_mm,err_mm,Z_ko,err_ko,load1,cpu_s,cpu_share" > "$csv"
 say "T = $T (t = $t_end s), a = $a m, $threads threads, $repeat repeat(s); cases (dim a/dp): ${cases[*]}"
@@ -86,14 +99,23 @@ cpu_of() {
     END { printf "%.2f %.2f", c, e }' "$1"
 }
 
+# the viscous case: Newtonian, mu = 1 Pa s (nu = mu / rho0 for PySPH)
+mu=1
+nu=$(awk -v m=$mu 'BEGIN { printf "%.10g", m / 1000 }')
+
 # one lsph run: lsph_run DIM N DP KIND REP THREADS SIMTIME
 lsph_run() {
   local dim=$1 n=$2 dp=$3 kind=$4 rep=$5 j=$6 t=$7
   local case=$out/cases/${dim}d-n$n.h5 d=$out/runs/lsph-${dim}d-n$n-$kind-j$j-r$rep
+  local extra=()
+  if [ "$kind" = viscous ]; then
+    case=$out/cases/${dim}d-n$n-viscous.h5
+    extra=(--rheology newtonian --viscous-form morris)
+  fi
   rm -rf "$d"; mkdir -p "$d"
   local load; load=$(cut -d" " -f1 /proc/loadavg)
   OMP_NUM_THREADS=$j /usr/bin/time -v -o "$d/time.txt" \
-    "$bin/lsph-run" "$case" --time "$t" -j "$j" -o "$d/run.h5" 2> "$d/log" ||
+    "$bin/lsph-run" "$case" --time "$t" -j "$j" "${extra[@]}" -o "$d/run.h5" 2> "$d/log" ||
     die "lsph-run failed on $case: $(tail -1 "$d/log")"
   # 'run: completed after N steps at t = T s (W s wall...': W is the time loop
   local line steps wall
@@ -103,7 +125,7 @@ lsph_run() {
   awk -v s="$steps" -v w="$wall" 'BEGIN { exit !(s > 0 && w > 0) }' ||
     die "no step count or loop wall time in $d/log: $line"
   local fr=""
-  if [ "$kind" = run ]; then
+  if [ "$kind" != threads ]; then
     fr=$("$py" scripts/bench/front.py lsph "$d/run.h5" --column $a --dp "$dp" "${refs[@]}") ||
       die "front.py failed on $d/run.h5"
   fi
@@ -116,11 +138,14 @@ lsph_run() {
 pysph_run() {
   local dim=$1 n=$2 dp=$3 kind=$4 rep=$5 j=$6 t=$7
   local d=$out/runs/pysph-${dim}d-n$n-$kind-j$j-r$rep
+  local extra=()
+  [ "$kind" = viscous ] && extra=(--nu "$nu")
   rm -rf "$d"; mkdir -p "$d"
   local load; load=$(cut -d" " -f1 /proc/loadavg)
-  OMP_NUM_THREADS=$j /usr/bin/time -v -o "$d/time.txt" \
+  env "${pysph_env[@]}" OMP_NUM_THREADS=$j /usr/bin/time -v -o "$d/time.txt" \
     "$py" scripts/bench/pysph_dambreak.py --openmp -q --dim "$dim" --column $a --dp "$dp" \
-    --c0 "$c0" --tf "$t" -d "$d/out" > "$d/log" 2>&1 || die "PySPH failed: $(tail -3 "$d/log")"
+    --c0 "$c0" --tf "$t" "${extra[@]}" -d "$d/out" > "$d/log" 2>&1 ||
+    die "PySPH failed: $(tail -3 "$d/log")"
   # 'bench fluid=N boundary=N steps=N loop_wall=S t=S' (pysph_dambreak.py)
   local line fluid boundary steps wall
   line=$(grep '^bench ' "$d/log" | tail -1) || die "no bench line in $d/log"
@@ -133,7 +158,7 @@ pysph_run() {
   [ "$fluid" = "$nf" ] && [ "$boundary" = "$nb" ] ||
     die "PySPH has $fluid fluid and $boundary wall particles, lsph $nf and $nb ($dim D, a/dp = $n)"
   local fr=""
-  if [ "$kind" = run ]; then
+  if [ "$kind" != threads ]; then
     fr=$("$py" scripts/bench/front.py pysph "$d/out" --column $a --dp "$dp" "${refs[@]}") ||
       die "front.py failed on $d/out"
   fi
@@ -179,17 +204,27 @@ for c in "${cases[@]}"; do
   c0=$(awk '/^speed of sound:/ { print $4 }' <<<"$dry")
   [ -n "$nf" ] && [ -n "$nb" ] && [ -n "$c0" ] || die "lsph-run --dry-run: no counts or c0"
   say "${dim}D a/dp = $n (dp = $dp m): $nf fluid, $nb wall particles, c0 = $c0 m/s; PySPH compile/warm-up"
-  # PySPH compiles its equations once per configuration (cached in ~/.pysph)
-  wd=$out/runs/pysph-${dim}d-n$n-warmup
-  rm -rf "$wd"
-  OMP_NUM_THREADS=$threads "$py" scripts/bench/pysph_dambreak.py --openmp -q --dim "$dim" --column $a \
-    --dp "$dp" --c0 "$c0" --tf "$t_end" --max-steps 2 -d "$wd" > "$wd.log" 2>&1 ||
-    die "PySPH warm-up failed: $(tail -3 "$wd.log")"
-  rm -rf "$wd"
-  for rep in $(seq 1 "$repeat"); do pair "$dim" "$n" "$dp" run "$rep" "$threads" "$t_end"; done
-  # thread scaling: the first tenth of the run at 1 and at N threads
   big=$big2
   [ "$dim" = 3 ] && big=$big3
+  # PySPH compiles its equations once per configuration (cached in
+  # OUTDIR/pysph-home/.pysph), the viscous ones on the largest case
+  nus=(0)
+  [ "$n" = "$big" ] && nus=(0 "$nu")
+  for v in "${nus[@]}"; do
+    wd=$out/runs/pysph-${dim}d-n$n-warmup
+    rm -rf "$wd"
+    env "${pysph_env[@]}" OMP_NUM_THREADS=$threads "$py" scripts/bench/pysph_dambreak.py --openmp -q \
+      --dim "$dim" --column $a --dp "$dp" --c0 "$c0" --tf "$t_end" --nu "$v" --max-steps 2 -d "$wd" \
+      > "$wd.log" 2>&1 || die "PySPH warm-up failed: $(tail -3 "$wd.log")"
+    rm -rf "$wd"
+  done
+  for rep in $(seq 1 "$repeat"); do pair "$dim" "$n" "$dp" run "$rep" "$threads" "$t_end"; done
+  if [ "$n" = "$big" ]; then
+    "$bin/lsph-case" dam-break --dim "$dim" --column $a --dp "$dp" --viscosity $mu \
+      -o "$out/cases/${dim}d-n$n-viscous.h5"
+    for rep in $(seq 1 "$repeat"); do pair "$dim" "$n" "$dp" viscous "$rep" "$threads" "$t_end"; done
+  fi
+  # thread scaling: the first tenth of the run at 1 and at N threads
   if [ "$threads" -gt 1 ] && [ "$n" = "$big" ]; then
     for rep in $(seq 1 "$repeat"); do
       for j in 1 "$threads"; do pair "$dim" "$n" "$dp" threads "$rep" "$j" "$t_thr"; done
@@ -197,6 +232,13 @@ for c in "${cases[@]}"; do
   fi
 done
 took="$(((SECONDS - start) / 60)) min $(((SECONDS - start) % 60)) s"
+# the flags PySPH's modules were compiled with, as recorded in one of them
+mod=$(find "$out/pysph-home/.pysph" -name 'm_*.so' 2>/dev/null | head -1)
+flags=$( [ -n "$mod" ] && readelf -p .GCC.command.line "$mod" 2>/dev/null |
+  grep -oE -- ' -(O[0-3s]|march=[^ ]*)' | awk '!seen[$0]++' | tr -d '\n')
+[ -n "$flags" ] || die "no compile flags recorded in PySPH's modules (${mod:-none found})"
+echo "pysph extension flags: CFLAGS='$pysph_cflags', recorded in $(basename "$mod"):$flags" \
+  >> "$out/environment.txt"
 echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg); runs took $took" >> "$out/environment.txt"
 say "runs done in $took; summary and charts"
 

@@ -15,7 +15,9 @@ over fluid and wall particles, Monaghan artificial viscosity (alpha 0.1,
 beta 0), XSPH (eps 0.5), wall particles that carry density by continuity
 with the Hughes-Graham correction (hg_correction=True), predictor-corrector
 (PECIntegrator), adaptive time step (cfl 0.3, n_damp 50).  Kernel: the
-scheme's default, the cubic spline, with h = 1.3 dp as in lsph.
+scheme's default, the cubic spline, with h = 1.3 dp as in lsph. With --nu,
+the scheme's LaminarViscosity (m_j 4 nu x.gradW / ((rho_i + rho_j)(r^2 +
+0.01 h^2)) v_ij, Morris et al. 1997) over fluid and wall neighbours.
 
 Timing: the wall time of the solver's time loop, from the first pre-step
 callback to the last post-step callback (so the initial output, the first
@@ -93,12 +95,16 @@ class DamBreak(Application):
                            help="3D tank width (m; default the column width)")
         group.add_argument("--c0", type=float, default=-1.0,
                            help="speed of sound (m/s; default 10 sqrt(2 g a))")
+        group.add_argument("--nu", type=float, default=0.0,
+                           help="kinematic viscosity (m^2/s; default 0): the scheme's "
+                           "LaminarViscosity, Morris et al. 1997's form, over fluid and wall")
 
     def consume_user_options(self):
         o = self.options
         self.dim, self.a, self.dp = o.dim, o.column, o.dp
         self.width = o.width if o.width > 0 else self.a
         self.c0 = o.c0 if o.c0 > 0 else 10.0 * math.sqrt(G * 2.0 * self.a)
+        self.nu = o.nu
         self.h = HDX * self.dp
         self.t_first = self.t_last = None
 
@@ -110,7 +116,7 @@ class DamBreak(Application):
 
     def configure_scheme(self):
         g = {"gy": -G} if self.dim == 2 else {"gz": -G}
-        self.scheme.configure(dim=self.dim, c0=self.c0, h0=self.h, **g)
+        self.scheme.configure(dim=self.dim, c0=self.c0, h0=self.h, nu=self.nu, **g)
         self.scheme.configure_solver(
             kernel=CubicSpline(dim=self.dim), integrator_cls=PECIntegrator,
             dt=0.125 * self.h / self.c0, adaptive_timestep=True, n_damp=50,

@@ -12,13 +12,19 @@ Writes into OUTDIR:
                 the CPU share (CPU time / (threads x elapsed), 1 on an idle
                 machine); spread = (max - min) / median of the loop wall
                 time when a configuration ran more than once
+  viscous.tsv   the viscous runs (Newtonian, mu = 1 Pa s) on the largest case
+                of each dimension, in summary.tsv's columns
   threads.tsv   the thread-scaling window: rate at 1 and at N threads, CPU
                 share and CPU microseconds per particle-step of each
   memory.tsv    max RSS = base + slope x (fluid + wall particles), least
                 squares per code and dimension
-  speedup.txt   lsph over PySPH on the largest case of each dimension, by
-                loop wall time and by CPU time; the last line is
-                speedup_vs_pysph_3d=X (by loop wall time)
+  speedup.txt   lsph over PySPH on the largest case of each dimension: per
+                fluid particle-step (by loop wall time, and by CPU time), and
+                to the same simulated time per CPU second (PySPH's CPU
+                seconds over lsph's, whole process, all threads), for the
+                inviscid and the viscous runs; the last line is
+                speedup_vs_pysph_3d=X, the inviscid 3D case to the same
+                simulated time per CPU second
   plot-CODE-DIM.dat  per series: fluid, wall per step, loop wall, |err_mm| %,
                 |err_ko| %, total particles, RSS bytes per particle, a/dp
   fits.gp       gnuplot variables: cost slope and intercept per series
@@ -73,32 +79,40 @@ def main():
         return [r for r in rows if r["kind"] == kind and r["code"] == code and
                 int(r["dim"]) == dim and int(r["n"]) == n and int(r["threads"]) == j]
 
-    configs = sorted({(int(r["dim"]), int(r["n"])) for r in rows if r["kind"] == "run"})
-    summ = {}
-    lines = ["code\tdim\ta/dp\tfluid\twall\tsteps\tloop_wall_s\tspread_%\truns\t"
-             "ms_per_step\tparticle_steps_per_s\tmax_rss_MiB\tbytes_per_particle\t"
-             "T\tZ\terr_mm_%\terr_ko_%\tcpu_us_per_particle_step\tcpu_share"]
-    for dim, n in configs:
-        for code in CODES:
-            g = group("run", code, dim, n, J)
-            if not g:
-                continue
-            walls = [num(r["loop_wall_s"]) for r in g]
-            m = {k: med(g, k) for k in ("steps", "loop_wall_s", "wall_per_step_s",
-                                        "particle_steps_per_s", "max_rss_kib",
-                                        "rss_bytes_per_particle", "T", "Z", "err_mm",
-                                        "err_ko", "cpu_share")}
-            m["cpu_us"] = cpu_us(g)
-            m["fluid"], m["wall"] = int(g[0]["fluid"]), int(g[0]["boundary"])
-            spread = (max(walls) - min(walls)) / st.median(walls) * 100 if len(g) > 1 else float("nan")
-            summ[(code, dim, n)] = m
-            lines.append("%s\t%d\t%d\t%d\t%d\t%d\t%.1f\t%s\t%d\t%.3f\t%.3g\t%.0f\t%.0f\t%.3f\t%.3f"
-                         "\t%+.1f\t%+.1f\t%.2f\t%.2f" % (
-                code, dim, n, m["fluid"], m["wall"], m["steps"], m["loop_wall_s"],
-                "-" if math.isnan(spread) else "%.0f" % spread, len(g),
-                m["wall_per_step_s"] * 1e3, m["particle_steps_per_s"], m["max_rss_kib"] / 1024,
-                m["rss_bytes_per_particle"], m["T"], m["Z"], m["err_mm"] * 100, m["err_ko"] * 100,
-                m["cpu_us"], m["cpu_share"]))
+    header = ("code\tdim\ta/dp\tfluid\twall\tsteps\tloop_wall_s\tspread_%\truns\t"
+              "ms_per_step\tparticle_steps_per_s\tmax_rss_MiB\tbytes_per_particle\t"
+              "T\tZ\terr_mm_%\terr_ko_%\tcpu_us_per_particle_step\tcpu_share\tcpu_s")
+
+    def summarise(kind):
+        """medians of the runs of a kind per code, dimension and spacing"""
+        out, lines = {}, [header]
+        for dim, n in sorted({(int(r["dim"]), int(r["n"])) for r in rows if r["kind"] == kind}):
+            for code in CODES:
+                g = group(kind, code, dim, n, J)
+                if not g:
+                    continue
+                walls = [num(r["loop_wall_s"]) for r in g]
+                m = {k: med(g, k) for k in ("steps", "loop_wall_s", "wall_per_step_s",
+                                            "particle_steps_per_s", "max_rss_kib",
+                                            "rss_bytes_per_particle", "T", "Z", "err_mm",
+                                            "err_ko", "cpu_share", "cpu_s")}
+                m["cpu_us"] = cpu_us(g)
+                m["fluid"], m["wall"] = int(g[0]["fluid"]), int(g[0]["boundary"])
+                spread = (max(walls) - min(walls)) / st.median(walls) * 100 if len(g) > 1 else float("nan")
+                out[(code, dim, n)] = m
+                lines.append("%s\t%d\t%d\t%d\t%d\t%d\t%.1f\t%s\t%d\t%.3f\t%.3g\t%.0f\t%.0f\t%.3f\t%.3f"
+                             "\t%+.1f\t%+.1f\t%.2f\t%.2f\t%.1f" % (
+                    code, dim, n, m["fluid"], m["wall"], m["steps"], m["loop_wall_s"],
+                    "-" if math.isnan(spread) else "%.0f" % spread, len(g),
+                    m["wall_per_step_s"] * 1e3, m["particle_steps_per_s"], m["max_rss_kib"] / 1024,
+                    m["rss_bytes_per_particle"], m["T"], m["Z"], m["err_mm"] * 100,
+                    m["err_ko"] * 100, m["cpu_us"], m["cpu_share"], m["cpu_s"]))
+        return out, lines
+
+    summ, lines = summarise("run")
+    visc, vlines = summarise("viscous")
+    with open(os.path.join(o.out, "viscous.tsv"), "w") as f:
+        f.write("\n".join(vlines) + "\n")
     with open(os.path.join(o.out, "summary.tsv"), "w") as f:
         f.write("\n".join(lines) + "\n")
 
@@ -148,22 +162,34 @@ def main():
         f.write("\n".join(mem) + "\n")
 
     # speedups on the largest case of each dimension (3D last)
-    sp = []
-    for dim in (2, 3):
-        ns = [n for (c, d, n) in summ if d == dim and c == "lsph" and ("pysph", d, n) in summ]
-        if not ns:
-            continue
-        n = max(ns)
-        L, P = summ[("lsph", dim, n)], summ[("pysph", dim, n)]
-        sp.append((dim, n, L["particle_steps_per_s"] / P["particle_steps_per_s"], P["cpu_us"] / L["cpu_us"]))
+    def largest(table, dim):
+        ns = [n for (c, d, n) in table if d == dim and c == "lsph" and ("pysph", d, n) in table]
+        return max(ns) if ns else None
+
     with open(os.path.join(o.out, "speedup.txt"), "w") as f:
-        for dim, n, x, xc in sp:
-            f.write("# %dD, a/dp = %d, %d threads: lsph / PySPH fluid particle-steps per second;\n"
-                    "# _cpu: the same per CPU second (whole process, all threads)\n" % (dim, n, J))
-            f.write("speedup_vs_pysph_%dd_cpu=%.3g\n" % (dim, xc))
-            f.write("speedup_vs_pysph_%dd=%.3g\n" % (dim, x))
-        if not any(d == 3 for d, _, _, _ in sp):
-            f.write("speedup_vs_pysph_3d=nan\n")
+        head = None
+        for dim in (2, 3):
+            n = largest(summ, dim)
+            if n is None:
+                continue
+            L, P = summ[("lsph", dim, n)], summ[("pysph", dim, n)]
+            f.write("# %dD, a/dp = %d, %d threads, lsph over PySPH: _per_step, fluid particle-steps\n"
+                    "# per second of the loop; _per_step_cpu, per CPU second (whole process, all\n"
+                    "# threads); _viscous, mu = 1 Pa s; no suffix: PySPH's CPU seconds over lsph's\n"
+                    "# to the same simulated time (steps %d and %d)\n" % (dim, n, J, L["steps"], P["steps"]))
+            f.write("speedup_vs_pysph_%dd_per_step=%.3g\n" % (
+                dim, L["particle_steps_per_s"] / P["particle_steps_per_s"]))
+            f.write("speedup_vs_pysph_%dd_per_step_cpu=%.3g\n" % (dim, P["cpu_us"] / L["cpu_us"]))
+            nv = largest(visc, dim)
+            if nv is not None:
+                LV, PV = visc[("lsph", dim, nv)], visc[("pysph", dim, nv)]
+                f.write("speedup_vs_pysph_%dd_viscous=%.3g\n" % (dim, PV["cpu_s"] / LV["cpu_s"]))
+            line = "speedup_vs_pysph_%dd=%.3g\n" % (dim, P["cpu_s"] / L["cpu_s"])
+            if dim == 3:
+                head = line
+            else:
+                f.write(line)
+        f.write(head if head else "speedup_vs_pysph_3d=nan\n")
 
 
 if __name__ == "__main__":
