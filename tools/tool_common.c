@@ -19,12 +19,17 @@ void tool_init(const char *name) {
   /* a reader that closes the pipe early gives a write error we report,
      not a silent death */
   signal(SIGPIPE, SIG_IGN);
-  /* blocks of 1 MiB and more from mmap, always: glibc raises its threshold
-     to the largest block freed (up to 32 MiB), and then an in-memory file
-     image that grows, and its serialised copy, come from the heap, where
-     every copy the growth leaves stays resident (lsph-run's peak at the
-     save of a 3D dam break: 237 MiB, 204 with this; docs/performance.md) */
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  /* blocks of 32 MiB and more from mmap, always: glibc's own threshold
+     moves up to the largest block freed (at most 32 MiB), so whether a
+     growing file image and its serialised copy come from the heap, where
+     the copies its growth leaves stay resident, depends on what was freed
+     before. Fixed at glibc's largest, the solver's arrays come from the
+     heap, as they do once glibc has raised its threshold (one of 1 MiB
+     put each on pages of its own, and the step loop of 10^6 particles
+     took 15-20% longer); the
+     peak of a 3D dam break of 65 536 particles: 202 MiB with glibc's
+     rule, 180 with this; docs/performance.md, "Memory" */
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
 }
 const char *tool_program(void) { return program; }
 

@@ -3,8 +3,7 @@
  * neighbour lists of the evaluation (pairs.h):
  *  1. pressure from the Tait EOS (eq 11), and the per-particle factors of
  *     the pair sums (volume, p/rho^2, sound speed);
- *  2. velocity gradient (fluid + friction
- *     walls with the Adami no-slip
+ *  2. velocity gradient (fluid + friction walls with the Adami no-slip
  *     velocity), strain rate, effective viscosity, viscous stress
  *     tau = 2 mu_eff D' (D' the deviatoric strain rate), the renormalised
  *     density gradient for delta-SPH, and the distance to the nearest fluid
@@ -229,8 +228,8 @@ static void gradient_sums_of_run(lsph_sim *s, size_t i, double S[3][3], double M
 #undef GRADIENT_CASE
 }
 
-/* The boundary list of fluid particle a (its indices), fetched while the fluid sums of the
- * particles before it run: taken after the fluid sums, the short rows far
+/* The boundary list of fluid particle a (its indices), fetched while the
+ * fluid sums of the particles before it run: taken after the fluid sums, the short rows far
  * apart are cache misses the hardware prefetcher does not foresee. */
 SPH_PREFETCH_INLINE void prefetch_boundary_list(const sph_pairs *P, size_t a) {
   const int n = P->fb_n[a];
