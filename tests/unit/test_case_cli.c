@@ -9,15 +9,7 @@
 #include "lsph/case_cli.h"
 #include "test_util.h"
 
-static int parse(lsph_case_cli *c, lsph_error *e, ...) {
-  static char *argv[64];
-  va_list ap;
-  va_start(ap, e);
-  int argc = test_argv(argv, 64, "lsph-case", ap);
-  va_end(ap);
-  memset(e, 0, sizeof *e);
-  return lsph_case_cli_parse(argc, argv, c, e);
-}
+TEST_CLI_PARSE(lsph_case_cli, "lsph-case", lsph_case_cli_parse)
 
 #define REFUSED(want, ...)                                                              \
   do {                                                                                  \

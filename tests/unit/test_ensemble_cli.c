@@ -10,16 +10,7 @@
 #include "lsph/ensemble_cli.h"
 #include "test_util.h"
 
-/* parse a command line given as words; returns the status */
-static int parse(lsph_ensemble_cli *c, lsph_error *e, ...) {
-  static char *argv[64];
-  va_list ap;
-  va_start(ap, e);
-  int argc = test_argv(argv, 64, "lsph-ensemble", ap);
-  va_end(ap);
-  memset(e, 0, sizeof *e);
-  return lsph_ensemble_cli_parse(argc, argv, c, e);
-}
+TEST_CLI_PARSE(lsph_ensemble_cli, "lsph-ensemble", lsph_ensemble_cli_parse)
 
 #define REFUSED(want, ...)                                                              \
   do {                                                                                  \

@@ -11,16 +11,7 @@
 #include "lsph/run_options.h"
 #include "test_util.h"
 
-/* parse a command line given as words; returns the status */
-static int parse(lsph_run_options *o, lsph_error *e, ...) {
-  static char *argv[64];
-  va_list ap;
-  va_start(ap, e);
-  int argc = test_argv(argv, 64, "lsph-run", ap);
-  va_end(ap);
-  memset(e, 0, sizeof *e);
-  return lsph_run_options_parse(argc, argv, o, e);
-}
+TEST_CLI_PARSE(lsph_run_options, "lsph-run", lsph_run_options_parse)
 
 #define REFUSED(want, ...)                                                                   \
   do {                                                                                       \

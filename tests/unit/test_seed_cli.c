@@ -13,16 +13,7 @@
 
 static char shuicheng[1024];
 
-/* parse a command line given as words; returns the status */
-static int parse(lsph_seed_cli *c, lsph_error *e, ...) {
-  static char *argv[64];
-  va_list ap;
-  va_start(ap, e);
-  int argc = test_argv(argv, 64, "lsph-seed", ap);
-  va_end(ap);
-  memset(e, 0, sizeof *e);
-  return lsph_seed_cli_parse(argc, argv, c, e);
-}
+TEST_CLI_PARSE(lsph_seed_cli, "lsph-seed", lsph_seed_cli_parse)
 
 #define REFUSED(want_rc, want, ...)                                                          \
   do {                                                                                       \

@@ -36,6 +36,21 @@ int test_summary(const char *name);
  * returns argc. */
 int test_argv(char **argv, int max, const char *program, va_list ap);
 
+/* static int parse(TYPE *c, lsph_error *e, words..., NULL): the parser
+ * FN(argc, argv, c, e) of PROGRAM on a command line given as words, with e
+ * cleared first; returns its status (the words in a static array of
+ * parse's own). One per parser test. */
+#define TEST_CLI_PARSE(TYPE, PROGRAM, FN)                                   \
+  static int parse(TYPE *c, lsph_error *e, ...) {                           \
+    static char *argv_[64];                                                 \
+    va_list ap;                                                             \
+    va_start(ap, e);                                                        \
+    int argc = test_argv(argv_, 64, PROGRAM, ap);                           \
+    va_end(ap);                                                             \
+    memset(e, 0, sizeof *e);                                                \
+    return FN(argc, argv_, c, e);                                           \
+  }
+
 /* A fresh temporary directory (removed by the caller or left in /tmp). */
 const char *test_tmpdir(void);
 
