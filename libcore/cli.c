@@ -80,6 +80,21 @@ int lsph_cli_next(int argc, char **argv, const struct option *lopts, const char 
   return LSPH_OK;
 }
 
+int lsph_cli_options(int argc, char **argv, const lsph_cli_option *o, size_t n,
+                     lsph_cli_option_fn option, void *ctx, lsph_error *e) {
+  struct option *lopts = malloc((n + 1) * sizeof *lopts);
+  char *shorts = malloc(2 * n + 2);
+  int rc = lopts && shorts ? LSPH_OK : lsph_fail(e, LSPH_ENOMEM, "options: out of memory");
+  if (!rc) lsph_cli_start(o, n, lopts, shorts);
+  int id = 0;
+  const char *arg;
+  while (!rc && !(rc = lsph_cli_next(argc, argv, lopts, shorts, &id, &arg, e)) && id)
+    rc = option(ctx, id, arg, e);
+  free(lopts);
+  free(shorts);
+  return rc;
+}
+
 char *lsph_cli_list(const lsph_cli_option *o, size_t n) {
   lsph_text t = {0};
   for (size_t i = 0; i < n; i++) {

@@ -54,7 +54,8 @@ static int positive(const char *option, const char *text, double *v, lsph_error 
   return rc;
 }
 
-static int option(lsph_post_cli *c, int id, const char *arg, lsph_error *e) {
+static int option(void *ctx, int id, const char *arg, lsph_error *e) {
+  lsph_post_cli *c = ctx;
   lsph_post_options *o = &c->opt;
   int rc;
   switch (id) {
@@ -77,8 +78,8 @@ static int option(lsph_post_cli *c, int id, const char *arg, lsph_error *e) {
         return lsph_fail(e, LSPH_EUSAGE, "--rest-fraction: %s must lie between 0 and 1", arg);
       return LSPH_OK;
     case 'q': c->quiet = 1; return LSPH_OK;
-    case 'h': c->help = 1; return LSPH_OK;
-    case 'V': c->version = 1; return LSPH_OK;
+    case 'h': c->help = 1; return LSPH_CLI_DONE;
+    case 'V': c->version = 1; return LSPH_CLI_DONE;
     default: return lsph_fail(e, LSPH_EUSAGE, "unknown option"); /* not reached */
   }
 }
@@ -90,16 +91,8 @@ int lsph_post_cli_parse(int argc, char **argv, lsph_post_cli *c, lsph_error *e) 
     c->list_options = 1;
     return LSPH_OK;
   }
-  struct option lopts[NOPTS + 1];
-  char shorts[2 * NOPTS + 2];
-  lsph_cli_start(opts, NOPTS, lopts, shorts);
-  int id, rc;
-  const char *arg;
-  while (!(rc = lsph_cli_next(argc, argv, lopts, shorts, &id, &arg, e)) && id) {
-    if ((rc = option(c, id, arg, e))) return rc;
-    if (c->help || c->version) return LSPH_OK;
-  }
-  if (rc) return rc;
+  int rc = lsph_cli_options(argc, argv, opts, NOPTS, option, c, e);
+  if (rc) return rc == LSPH_CLI_DONE ? LSPH_OK : rc;
   if (optind < argc) c->input = argv[optind++];
   if (optind < argc)
     return lsph_fail(e, LSPH_EUSAGE, "one run file only (extra argument '%s')", argv[optind]);

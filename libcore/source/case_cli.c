@@ -46,7 +46,8 @@ static void all_options(lsph_cli_option *o) {
     o[NFIXED + k] = (lsph_cli_option){v[k].option, 0, 1, O_VALUE + (int)k, v[k].meta, NULL};
 }
 
-static int option(lsph_case_cli *c, int id, const char *arg, lsph_error *e) {
+static int option(void *ctx, int id, const char *arg, lsph_error *e) {
+  lsph_case_cli *c = ctx;
   int rc;
   long n = 0;
   if (id >= O_VALUE && id < O_VALUE + (int)LSPH_MATERIAL_NVALUES) { /* --density, ... */
@@ -83,8 +84,8 @@ static int option(lsph_case_cli *c, int id, const char *arg, lsph_error *e) {
         return lsph_fail(e, LSPH_EUSAGE, "--layers: must be 1 to 20");
       return LSPH_OK;
     case O_NOF: c->no_fluid = 1; return LSPH_OK;
-    case O_HELP: c->help = 1; return LSPH_OK;
-    case O_VER: c->version = 1; return LSPH_OK;
+    case O_HELP: c->help = 1; return LSPH_CLI_DONE;
+    case O_VER: c->version = 1; return LSPH_CLI_DONE;
     default: return lsph_fail(e, LSPH_EUSAGE, "unknown option"); /* not reached */
   }
 }
@@ -129,17 +130,9 @@ int lsph_case_cli_parse(int argc, char **argv, lsph_case_cli *c, lsph_error *e) 
     return LSPH_OK;
   }
   lsph_cli_option opts[NOPTS];
-  struct option lopts[NOPTS + 1];
-  char shorts[2 * NOPTS + 2];
   all_options(opts);
-  lsph_cli_start(opts, NOPTS, lopts, shorts);
-  int id, rc;
-  const char *arg;
-  while (!(rc = lsph_cli_next(argc, argv, lopts, shorts, &id, &arg, e)) && id) {
-    if ((rc = option(c, id, arg, e))) return rc;
-    if (c->help || c->version) return LSPH_OK;
-  }
-  if (rc) return rc;
+  int rc = lsph_cli_options(argc, argv, opts, NOPTS, option, c, e);
+  if (rc) return rc == LSPH_CLI_DONE ? LSPH_OK : rc;
   if (optind >= argc)
     return lsph_fail(e, LSPH_EUSAGE,
                      "give a scene: tank, dam-break, incline, column, channel, film or flume");

@@ -168,7 +168,10 @@ static inline double keep(double x, uint64_t mask) {
  * (the pads) and beyond the support. The lists keep no per-pair values
  * (pairs.h): both passes take a pair's F from here, in a loop of its own,
  * so that both have the same F to the last bit (computed inside each
- * pass's sums, it is folded into their terms differently). */
+ * pass's sums, it is folded into their terms differently, and some pairs'
+ * F differed in the last bit between the passes; from here none did, in a
+ * pair-by-pair comparison over 20 steps of the 3D dam break with the cubic
+ * and the Wendland kernel, made once, not kept as a test). */
 SPH_INLINE void chunk_factors(const sph_kernel *k, const int kernel, double xi, double yi,
                               double zi, const double *x, const double *y, const double *z,
                               int64_t valid, int cn, double F[CHUNK]) {

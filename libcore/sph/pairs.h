@@ -7,8 +7,8 @@
  * can come within the support unlisted; they are rebuilt after the fluid is
  * reordered. The lists of the fluid hold indices only: every pass computes
  * the kernel factor of a fluid particle's pair from the current positions
- * (chunk_factors, forces.c), which costs less than the 8 bytes a pair of
- * storage it saves (docs/performance.md); the boundary's lists keep W (and
+ * (chunk_factors, forces.c), which took no more time than keeping them,
+ * 8 bytes a pair (docs/performance.md, "Memory"); the boundary's lists keep W (and
  * F on obstacle particles), computed once an evaluation in
  * sph_pairs_update. A listed pair beyond the support gets W = 0 and F = 0
  * and adds exactly nothing to any sum.

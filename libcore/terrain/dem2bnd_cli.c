@@ -64,7 +64,8 @@ static int positive(const char *option, const char *text, double *v, const char 
   return rc;
 }
 
-static int option(lsph_dem2bnd_cli *c, int id, const char *arg, lsph_error *e) {
+static int option(void *ctx, int id, const char *arg, lsph_error *e) {
+  lsph_dem2bnd_cli *c = ctx;
   lsph_dem2bnd_options *o = &c->o;
   int rc = LSPH_OK, n = 0;
   switch (id) {
@@ -115,8 +116,8 @@ static int option(lsph_dem2bnd_cli *c, int id, const char *arg, lsph_error *e) {
       return LSPH_OK;
     }
     case 'q': c->quiet = 1; return LSPH_OK;
-    case 'h': c->help = 1; return LSPH_OK;
-    case 'V': c->version = 1; return LSPH_OK;
+    case 'h': c->help = 1; return LSPH_CLI_DONE;
+    case 'V': c->version = 1; return LSPH_CLI_DONE;
     default: return lsph_fail(e, LSPH_EUSAGE, "unknown option"); /* not reached */
   }
 }
@@ -134,16 +135,8 @@ static int cross_checks(const lsph_dem2bnd_options *o, lsph_error *e) {
 }
 
 static int parse(int argc, char **args, lsph_dem2bnd_cli *c, lsph_error *e) {
-  struct option lopts[NOPTS + 1];
-  char shorts[2 * NOPTS + 2];
-  lsph_cli_start(opts, NOPTS, lopts, shorts);
-  int id, rc;
-  const char *arg;
-  while (!(rc = lsph_cli_next(argc, args, lopts, shorts, &id, &arg, e)) && id) {
-    if ((rc = option(c, id, arg, e))) return rc;
-    if (c->help || c->version) return LSPH_OK;
-  }
-  if (rc) return rc;
+  int rc = lsph_cli_options(argc, args, opts, NOPTS, option, c, e);
+  if (rc) return rc == LSPH_CLI_DONE ? LSPH_OK : rc;
   if (optind >= argc) return lsph_fail(e, LSPH_EUSAGE, "no DEM given");
   if (optind + 1 < argc)
     return lsph_fail(e, LSPH_EUSAGE, "one DEM only, got also '%s'", args[optind + 1]);

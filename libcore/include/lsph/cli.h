@@ -51,6 +51,19 @@ void lsph_cli_start(const lsph_cli_option *o, size_t n, struct option *lopts, ch
 int lsph_cli_next(int argc, char **argv, const struct option *lopts, const char *shorts, int *id,
                   const char **arg, lsph_error *e);
 
+/* What an option callback returns to end the parse with LSPH_OK (--help,
+ * --version: the rest of argv is not read). */
+#define LSPH_CLI_DONE (-1)
+/* One option: id (the table's letter or id) and its value (NULL for a
+ * flag) into ctx; LSPH_OK, LSPH_CLI_DONE or an error code with e set. */
+typedef int (*lsph_cli_option_fn)(void *ctx, int id, const char *arg, lsph_error *e);
+/* Every option of argv, from the table o of n options (lsph_cli_start,
+ * lsph_cli_next), through option: LSPH_OK at the first operand (optind),
+ * LSPH_CLI_DONE when option returned it, or the first error (usage, or
+ * option's own). */
+int lsph_cli_options(int argc, char **argv, const lsph_cli_option *o, size_t n,
+                     lsph_cli_option_fn option, void *ctx, lsph_error *e);
+
 /* "--name" a line, and "-x" after it for a letter (alone for a letter
  * alone): the hidden --list-options (tests/cli/help_options.sh). NULL when
  * out of memory; the caller frees it. */
